@@ -1,8 +1,10 @@
 // V-A: the volumetric map, the internal space and the viewpoint sampling rays.
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 
+#include "fcplan/core/disjoint_sets.hpp"
 #include "fcplan/viewpoints/steps.hpp"
 
 namespace fcplan {
@@ -54,53 +56,72 @@ void mark_internal_space(const std::vector<Vec3>& points, const RayOwners& owner
   });
 }
 
+namespace {
+
+// A run of free voxels along x in one row (y, z) of the grid.
+struct FreeRun {
+  int x0, x1;  // [x0, x1)
+};
+
+}  // namespace
+
+// The free space as runs along x, joined by union-find where runs of face-adjacent rows (y - 1 or
+// z - 1) overlap: the components of the 6-connected free space at the cost of the runs, not of
+// the voxels (a flood over every voxel took 200 ms on Pipe's 3.6 million; the runs are ~1e5).
 std::size_t mark_enclosed_space(VoxelMap& map) {
   const VoxelGrid& inflated = map.inflated;
   std::vector<std::uint8_t>& internal = map.internal.data();
   if (internal.size() != inflated.size()) return 0;  // no map (an empty cloud)
   const Index3 d = inflated.dims();
-  // The flood marks the free voxels it reaches with 2 in the internal grid itself (no second grid
-  // of this size: fresh memory is slow on the benchmark machine), and clears them again after.
-  constexpr std::uint8_t kReached = 2;
   const std::vector<std::uint8_t>& blocked = inflated.data();
-  std::vector<std::size_t> queue;
-  const auto reach = [&](std::size_t k) {
-    if (internal[k] != 0 || blocked[k] != 0) return;
-    internal[k] = kReached;
-    queue.push_back(k);
-  };
-  // Every free voxel on a face of the grid touches the free outside.
-  for (int z = 0; z < d.z(); ++z)
-    for (int y = 0; y < d.y(); ++y)
-      for (int x = 0; x < d.x(); ++x) {
-        const bool face = x == 0 || y == 0 || z == 0 || x == d.x() - 1 || y == d.y() - 1 || z == d.z() - 1;
-        if (!face) {
-          x = d.x() - 2;  // jump to the far face of this row
-          continue;
-        }
-        reach(inflated.linear(Index3(x, y, z)));
-      }
-  const std::size_t sx = 1, sy = static_cast<std::size_t>(d.x()), sz = sy * static_cast<std::size_t>(d.y());
-  while (!queue.empty()) {
-    const std::size_t k = queue.back();
-    queue.pop_back();
-    const Index3 c = inflated.unlinear(k);
-    if (c.x() > 0) reach(k - sx);
-    if (c.x() + 1 < d.x()) reach(k + sx);
-    if (c.y() > 0) reach(k - sy);
-    if (c.y() + 1 < d.y()) reach(k + sy);
-    if (c.z() > 0) reach(k - sz);
-    if (c.z() + 1 < d.z()) reach(k + sz);
-  }
-  std::size_t marked = 0;
-  for (std::size_t k = 0; k < internal.size(); ++k) {
-    if (internal[k] == kReached) {
-      internal[k] = 0;
-    } else if (internal[k] == 0 && blocked[k] == 0) {
-      internal[k] = 1;
-      ++marked;
+  const std::size_t rows = static_cast<std::size_t>(d.y()) * static_cast<std::size_t>(d.z());
+  std::vector<FreeRun> runs;
+  std::vector<std::size_t> row_first(rows + 1, 0);
+  for (std::size_t row = 0; row < rows; ++row) {
+    row_first[row] = runs.size();
+    const std::size_t base = row * static_cast<std::size_t>(d.x());
+    int x = 0;
+    while (x < d.x()) {
+      while (x < d.x() && (blocked[base + x] != 0 || internal[base + x] != 0)) ++x;
+      if (x == d.x()) break;
+      const int x0 = x;
+      while (x < d.x() && blocked[base + x] == 0 && internal[base + x] == 0) ++x;
+      runs.push_back({x0, x});
     }
   }
+  row_first[rows] = runs.size();
+  DisjointSets sets(static_cast<int>(runs.size()));
+  // Joins the runs of `row` with the overlapping runs of `other` (both sorted by x).
+  const auto join_rows = [&](std::size_t row, std::size_t other) {
+    std::size_t i = row_first[row], j = row_first[other];
+    while (i < row_first[row + 1] && j < row_first[other + 1]) {
+      if (runs[i].x0 < runs[j].x1 && runs[j].x0 < runs[i].x1) sets.unite(static_cast<int>(i), static_cast<int>(j));
+      if (runs[i].x1 < runs[j].x1) ++i;
+      else ++j;
+    }
+  };
+  const auto dy = static_cast<std::size_t>(d.y());
+  for (std::size_t row = 0; row < rows; ++row) {
+    if (row % dy != 0) join_rows(row, row - 1);  // y - 1
+    if (row >= dy) join_rows(row, row - dy);     // z - 1
+  }
+  // Every free voxel on a face of the grid touches the free outside.
+  std::vector<char> outside(runs.size(), 0);
+  for (std::size_t row = 0; row < rows; ++row) {
+    const std::size_t y = row % dy, z = row / dy;
+    const bool face_row = y == 0 || z == 0 || y + 1 == dy || z + 1 == static_cast<std::size_t>(d.z());
+    for (std::size_t i = row_first[row]; i < row_first[row + 1]; ++i)
+      if (face_row || runs[i].x0 == 0 || runs[i].x1 == d.x()) outside[sets.find(static_cast<int>(i))] = 1;
+  }
+  std::size_t marked = 0;
+  for (std::size_t row = 0; row < rows; ++row)
+    for (std::size_t i = row_first[row]; i < row_first[row + 1]; ++i) {
+      if (outside[sets.find(static_cast<int>(i))]) continue;
+      const std::size_t base = row * static_cast<std::size_t>(d.x());
+      std::fill(internal.begin() + static_cast<std::ptrdiff_t>(base + runs[i].x0),
+                internal.begin() + static_cast<std::ptrdiff_t>(base + runs[i].x1), std::uint8_t{1});
+      marked += static_cast<std::size_t>(runs[i].x1 - runs[i].x0);
+    }
   return marked;
 }
 

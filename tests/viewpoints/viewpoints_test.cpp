@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "fcplan/core/angles.hpp"
 #include "fcplan/geometry/kdtree.hpp"
@@ -91,6 +92,55 @@ TEST(Viewpoints, FreeSpaceEnclosedByTheStructureIsMarkedInternal) {
   EXPECT_GT(static_cast<double>(marked), std::pow(side - 4.0, 3));
   EXPECT_LT(static_cast<double>(marked), std::pow(side, 3));
   EXPECT_EQ(mark_enclosed_space(map), 0u);  // a second flood finds nothing more
+}
+
+// Random voxel worlds dense enough to hold many pockets, some touching the grid's faces: the
+// run-based components mark exactly what a voxel-by-voxel flood from the faces does not reach.
+TEST(Viewpoints, EnclosedSpaceAgreesWithAVoxelFloodOnRandomWorlds) {
+  std::mt19937_64 rng(7);
+  for (int world = 0; world < 20; ++world) {
+    const Aabb box{Vec3::Zero(), Vec3(5.0 + world % 4, 6.0, 4.0 + world % 3)};
+    VoxelMap map;
+    map.inflated = VoxelGrid(box, 0.4, 0.0);
+    map.internal = VoxelGrid(box, 0.4, 0.0);
+    const double blocked_share = 0.45 + 0.02 * (world % 10);
+    for (auto& v : map.inflated.data()) v = (rng() % 1000) < blocked_share * 1000 ? 1 : 0;
+    for (auto& v : map.internal.data()) v = (rng() % 1000) < 30 ? 1 : 0;
+    // The oracle: breadth-first flood over free voxels from every free voxel on a face.
+    const Index3 d = map.inflated.dims();
+    std::vector<char> reached(map.inflated.size(), 0);
+    std::vector<Index3> queue;
+    const auto is_free = [&](const Index3& c) {
+      const std::size_t k = map.inflated.linear(c);
+      return map.inflated.data()[k] == 0 && map.internal.data()[k] == 0;
+    };
+    for (int z = 0; z < d.z(); ++z)
+      for (int y = 0; y < d.y(); ++y)
+        for (int x = 0; x < d.x(); ++x) {
+          const Index3 c(x, y, z);
+          const bool face = x == 0 || y == 0 || z == 0 || x + 1 == d.x() || y + 1 == d.y() || z + 1 == d.z();
+          if (face && is_free(c)) reached[map.inflated.linear(c)] = 1, queue.push_back(c);
+        }
+    while (!queue.empty()) {
+      const Index3 c = queue.back();
+      queue.pop_back();
+      for (int axis = 0; axis < 3; ++axis)
+        for (int step = -1; step <= 1; step += 2) {
+          Index3 n = c;
+          n[axis] += step;
+          if (!map.inflated.inside(n) || !is_free(n) || reached[map.inflated.linear(n)]) continue;
+          reached[map.inflated.linear(n)] = 1;
+          queue.push_back(n);
+        }
+    }
+    std::vector<std::uint8_t> expected = map.internal.data();
+    std::size_t expected_marked = 0;
+    for (std::size_t k = 0; k < expected.size(); ++k)
+      if (expected[k] == 0 && map.inflated.data()[k] == 0 && !reached[k]) expected[k] = 1, ++expected_marked;
+    ASSERT_GT(expected_marked, 0u) << "world " << world << " has no pocket: the test would prove nothing";
+    EXPECT_EQ(mark_enclosed_space(map), expected_marked) << "world " << world;
+    EXPECT_EQ(map.internal.data(), expected) << "world " << world;
+  }
 }
 
 }  // namespace
