@@ -113,7 +113,7 @@ bool SafeSpace::polyline_free(const Vec3& a, const std::vector<Vec3>& centres, c
 }
 
 std::vector<Index3> SafeSpace::lattice_path(const VoxelGrid& lattice, const VoxelGrid* also, const Index3& s,
-                                            const Index3& g) const {
+                                            const Index3& g, int windows) const {
   // The whole domain: the grid and both ends with a free rim (outside the grid all is free).
   const Index3 full_lo = s.cwiseMin(g).cwiseMin(Index3::Zero()) - Index3::Constant(2);
   const Index3 full_hi = s.cwiseMax(g).cwiseMax(lattice.dims() - Index3::Ones()) + Index3::Constant(2);
@@ -121,7 +121,7 @@ std::vector<Index3> SafeSpace::lattice_path(const VoxelGrid& lattice, const Voxe
   // straight line, and a search's cost grows with its box.
   std::vector<Index3> cells;
   int margin = std::max(8, (s - g).cwiseAbs().maxCoeff() / 2);
-  for (int attempt = 0; attempt < 3 && cells.empty(); ++attempt, margin *= 4) {
+  for (int attempt = 0; attempt < windows && cells.empty(); ++attempt, margin *= 4) {
     Index3 lo = (s.cwiseMin(g) - Index3::Constant(margin)).cwiseMax(full_lo);
     Index3 hi = (s.cwiseMax(g) + Index3::Constant(margin)).cwiseMin(full_hi);
     if (attempt == 2) lo = full_lo, hi = full_hi;
@@ -131,20 +131,44 @@ std::vector<Index3> SafeSpace::lattice_path(const VoxelGrid& lattice, const Voxe
   return cells;
 }
 
+std::vector<Vec3> SafeSpace::mend(const Vec3& a, const std::vector<Vec3>& coarse, const Vec3& b) const {
+  std::vector<Vec3> hops{a};
+  hops.insert(hops.end(), coarse.begin() + 1, coarse.end() - 1);
+  hops.push_back(b);
+  std::vector<Vec3> out{coarse.front()};
+  for (std::size_t k = 0; k + 1 < hops.size(); ++k) {
+    if (k > 0) out.push_back(hops[k]);
+    if (segment_free(hops[k], hops[k + 1])) continue;
+    const Index3 s = inflated_.index_of(hops[k]), g = inflated_.index_of(hops[k + 1]);
+    if (s == g) return {};
+    // One window only: a hop that cannot be mended close by is left to the search on the map.
+    const std::vector<Index3> cells = lattice_path(inflated_, internal_, s, g, 1);
+    if (cells.empty()) return {};
+    for (const Index3& c : cells) out.push_back(inflated_.centre_of(c));
+  }
+  out.push_back(coarse.back());
+  return out;
+}
+
 std::vector<Vec3> SafeSpace::astar(const Vec3& a, const Vec3& b) const {
   const Index3 s = inflated_.index_of(a), g = inflated_.index_of(b);
   if (s == g) return {inflated_.centre_of(s)};
   if (have_components_.load(std::memory_order_acquire) && separated(s, g)) return {};
-  // First on the coarse lattice; its path is kept when every segment of it is free on the map's.
+  // First on the coarse lattice; its path is kept when every segment of it is free on the map's,
+  // or when the hops that are not can be mended by short searches on the map's.
   if (coarse_.size() > 0) {
     const Index3 cs = coarse_.index_of(a), cg = coarse_.index_of(b);
     if (cs != cg) {
       std::vector<Vec3> path;
-      for (const Index3& c : lattice_path(coarse_, nullptr, cs, cg)) path.push_back(coarse_.centre_of(c));
+      for (const Index3& c : lattice_path(coarse_, nullptr, cs, cg, 3)) path.push_back(coarse_.centre_of(c));
       if (!path.empty() && polyline_free(a, path, b)) return path;
+      if (!path.empty()) {
+        std::vector<Vec3> mended = mend(a, path, b);
+        if (!mended.empty()) return mended;
+      }
     }
   }
-  const std::vector<Index3> cells = lattice_path(inflated_, internal_, s, g);
+  const std::vector<Index3> cells = lattice_path(inflated_, internal_, s, g, 3);
   if (cells.empty()) {
     std::call_once(labelled_, [this] { label_components(); });
     return {};

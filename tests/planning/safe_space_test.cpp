@@ -1,6 +1,8 @@
 // Safe legs: straight when free, an A* detour around a tube otherwise, never through a blocked voxel.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "fcplan/planning/safe_space.hpp"
 #include "planning_fixtures.hpp"
 
@@ -64,6 +66,88 @@ TEST(SafeSpace, InternalVoxelsAreBlockedAndEnclosedGoalsUnreachable) {
   EXPECT_FALSE(sealed.leg(Vec3(-5.5, 0, 8), goal).reachable);
   EXPECT_FALSE(sealed.leg(goal, Vec3(0, 5.5, 3)).reachable);
   EXPECT_TRUE(sealed.leg(Vec3(5.5, 0, 8), Vec3(-5.5, 0, 8)).reachable);
+}
+
+// Random worlds of blocked boxes, ends at free voxel centres: every leg is free segment by segment
+// (whether the coarse lattice's path was kept as it is, mended hop by hop on the map's lattice, or
+// replaced by a search on the map's), and reachable exactly when the ends share a free component.
+TEST(SafeSpace, LegsInRandomBoxWorldsAreFreeAndFoundWhenConnected) {
+  std::mt19937_64 rng(11);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  int legs = 0, detours = 0;
+  for (int world = 0; world < 6; ++world) {
+    VoxelMap map;
+    const Aabb box{Vec3::Zero(), Vec3(12, 10, 6)};
+    map.inflated = VoxelGrid(box, 0.4, 0.0);
+    map.internal = VoxelGrid(box, 0.4, 0.0);
+    const Index3 d = map.inflated.dims();
+    for (int k = 0; k < 25; ++k) {  // slabs and posts, some touching, leaving slots and pockets
+      const Index3 lo(static_cast<int>(rng() % d.x()), static_cast<int>(rng() % d.y()), static_cast<int>(rng() % d.z()));
+      const Index3 size(1 + static_cast<int>(rng() % 8), 1 + static_cast<int>(rng() % 8), 1 + static_cast<int>(rng() % 6));
+      for (int z = lo.z(); z < std::min(d.z(), lo.z() + size.z()); ++z)
+        for (int y = lo.y(); y < std::min(d.y(), lo.y() + size.y()); ++y)
+          for (int x = lo.x(); x < std::min(d.x(), lo.x() + size.x()); ++x) map.inflated.set({x, y, z}, 1);
+    }
+    // The oracle: free components, 6-connected, the outside of the grid one of them.
+    std::vector<int> label(map.inflated.size(), -1);
+    int labels = 0;
+    for (std::size_t seed = 0; seed < label.size(); ++seed) {
+      if (label[seed] >= 0 || map.inflated.data()[seed]) continue;
+      std::vector<Index3> queue{map.inflated.unlinear(seed)};
+      label[seed] = labels;
+      while (!queue.empty()) {
+        const Index3 c = queue.back();
+        queue.pop_back();
+        for (int axis = 0; axis < 3; ++axis)
+          for (int step = -1; step <= 1; step += 2) {
+            Index3 n = c;
+            n[axis] += step;
+            if (!map.inflated.inside(n) || map.inflated.get(n) || label[map.inflated.linear(n)] >= 0) continue;
+            label[map.inflated.linear(n)] = labels;
+            queue.push_back(n);
+          }
+      }
+      ++labels;
+    }
+    std::vector<int> outer(labels, 0);  // components with a voxel on the grid's faces are one
+    for (std::size_t k = 0; k < label.size(); ++k) {
+      const Index3 c = map.inflated.unlinear(k);
+      if (label[k] >= 0 && (c.x() == 0 || c.y() == 0 || c.z() == 0 || c.x() + 1 == d.x() || c.y() + 1 == d.y() ||
+                            c.z() + 1 == d.z()))
+        outer[label[k]] = 1;
+    }
+    const auto component = [&](const Vec3& p) {
+      const int l = label[map.inflated.linear(map.inflated.index_of(p))];
+      return outer[l] ? -1 : l;
+    };
+    const SafeSpace space(map);
+    for (int pair = 0; pair < 40; ++pair) {
+      // Ends beside a blocked voxel, mostly: there the coarse lattice's cell of an end is blocked and
+      // the hop out of it needs mending.
+      const auto beside_a_wall = [&](const Vec3& e) {
+        for (int axis = 0; axis < 3; ++axis)
+          for (double step : {-0.4, 0.4})
+            if (space.blocked(Vec3(e + step * Vec3::Unit(axis)))) return true;
+        return false;
+      };
+      Vec3 end[2];
+      for (Vec3& e : end)
+        do e = map.inflated.centre_of(map.inflated.index_of(Vec3(uniform(0, 12), uniform(0, 10), uniform(0, 6))));
+        while (space.blocked(e) || (pair % 4 != 0 && !beside_a_wall(e)));
+      const Leg leg = space.leg(end[0], end[1]);
+      ++legs;
+      detours += leg.searched;
+      ASSERT_EQ(leg.reachable, component(end[0]) == component(end[1])) << "world " << world << " pair " << pair;
+      if (!leg.reachable) continue;
+      std::vector<Vec3> pts{end[0]};
+      pts.insert(pts.end(), leg.via.begin(), leg.via.end());
+      pts.push_back(end[1]);
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+        EXPECT_TRUE(space.segment_free(pts[i], pts[i + 1])) << "world " << world << " pair " << pair << " hop " << i;
+      EXPECT_GE(leg.length_m, (end[1] - end[0]).norm() - 1e-9);
+    }
+  }
+  EXPECT_GT(detours, legs / 4) << "too few blocked pairs: the worlds test nothing";
 }
 
 }  // namespace

@@ -51,9 +51,14 @@ class SafeSpace {
   // when there is none. The end voxels are entered even if blocked (a start inside the inflation
   // must still be able to leave it).
   std::vector<Vec3> astar(const Vec3& a, const Vec3& b) const;
-  // The same on `lattice` (the map's, or the coarse one) with `also` blocked too: growing windows
-  // around the ends, then the whole domain.
-  std::vector<Index3> lattice_path(const VoxelGrid& lattice, const VoxelGrid* also, const Index3& s, const Index3& g) const;
+  // The same on `lattice` (the map's, or the coarse one) with `also` blocked too: up to `windows`
+  // boxes (at most 3) growing around the ends, the third the whole domain.
+  std::vector<Index3> lattice_path(const VoxelGrid& lattice, const VoxelGrid* also, const Index3& s, const Index3& g,
+                                   int windows) const;
+  // A coarse path (cell centres, ends included) from a to b with its failing hops replaced by
+  // short searches on the map's lattice, in the form astar() returns; empty when a hop cannot be
+  // mended within one window.
+  std::vector<Vec3> mend(const Vec3& a, const std::vector<Vec3>& coarse, const Vec3& b) const;
   // Whether every segment of the polyline a, inner centres, b crosses free voxels only.
   bool polyline_free(const Vec3& a, const std::vector<Vec3>& centres, const Vec3& b) const;
   // Free space falls into components (6-connected; everything outside the grid is one of them).
