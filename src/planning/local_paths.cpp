@@ -22,6 +22,14 @@ int index_in(const std::vector<int>& stops, int stop) {
   return static_cast<int>(std::find(stops.begin(), stops.end(), stop) - stops.begin());
 }
 
+// The solver's options with `previous` (stop ids) as the order to start from, in matrix indices.
+tsp::SolverOptions starting_from(const std::vector<int>& stops, const std::vector<int>& previous,
+                                 tsp::SolverOptions options) {
+  options.initial_order.clear();
+  for (const int stop : previous) options.initial_order.push_back(index_in(stops, stop));
+  return options;
+}
+
 }  // namespace
 
 LegCache::Pairs all_pairs(const std::vector<int>& stops) {
@@ -37,22 +45,24 @@ LegCache::Pairs legs_of(const std::vector<int>& stops) {
   return out;
 }
 
-std::vector<int> local_path(const SubspaceTask& task, const LegCache& legs, const tsp::SolverOptions& options) {
+std::vector<int> local_path(const SubspaceTask& task, const LegCache& legs, const tsp::SolverOptions& options,
+                            const std::vector<int>& previous) {
   if (task.viewpoints.size() == 1) return task.viewpoints;
   const tsp::CostMatrix m = matrix_over(task.viewpoints, legs);
   const int first = index_in(task.viewpoints, task.first);
   const int last = task.last < 0 ? -1 : index_in(task.viewpoints, task.last);
-  const tsp::TourResult r = tsp::solve_path(m, first, last, options);
+  const tsp::TourResult r = tsp::solve_path(m, first, last, starting_from(task.viewpoints, previous, options));
   std::vector<int> order;
   for (const int i : r.order) order.push_back(task.viewpoints[i]);
   return order;
 }
 
 std::vector<int> tour_over(const std::vector<int>& stops, bool closed, const LegCache& legs,
-                           const tsp::SolverOptions& options) {
+                           const tsp::SolverOptions& options, const std::vector<int>& previous) {
   if (stops.size() == 1) return stops;
   const tsp::CostMatrix m = matrix_over(stops, legs);
-  const tsp::TourResult r = closed ? tsp::solve_tour(m, 0, options) : tsp::solve_path(m, 0, -1, options);
+  const tsp::SolverOptions o = starting_from(stops, previous, options);
+  const tsp::TourResult r = closed ? tsp::solve_tour(m, 0, o) : tsp::solve_path(m, 0, -1, o);
   std::vector<int> order;
   for (const int i : r.order) order.push_back(stops[i]);
   return order;

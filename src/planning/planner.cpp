@@ -19,6 +19,13 @@ constexpr int kPolishPasses = 50;  // seam polishing stops earlier when a pass f
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
+// The kicks of a re-solve that starts from the last tour: a quarter of a fresh solve's (the default
+// budget is 4 per node, at least 200; a re-solve's costs differ only in the legs just searched).
+int warm_iterations(int configured, std::size_t nodes) {
+  if (configured >= 0) return std::max(1, configured / 4);
+  return std::max(50, static_cast<int>(nodes));
+}
+
 // The legs between consecutive stops, exact, timed into `search_ms`.
 void search_consecutive(const std::vector<int>& stops, LegCache& legs, double& search_ms) {
   const auto t0 = Clock::now();
@@ -26,10 +33,11 @@ void search_consecutive(const std::vector<int>& stops, LegCache& legs, double& s
   search_ms += ms_since(t0);
 }
 
-// Solves `count` tours (`solve(k)`, in parallel, one slot each) until every tour uses exact costs
-// only: after each round the bounded legs the tours use are searched (A*), and the tours that used
-// any are solved again. A tour optimal on the lower bounds whose own legs are exact is optimal on
-// the exact costs too, so the answer loses nothing; A* runs only on legs that a tour wanted.
+// Solves `count` tours (`solve(k, previous)`, in parallel, one slot each) until every tour uses
+// exact costs only: after each round the bounded legs the tours use are searched (A*), and the
+// tours that used any are solved again, from their last tour (`previous`, empty the first time).
+// A tour optimal on the lower bounds whose own legs are exact is optimal on the exact costs too, so
+// the answer loses nothing; A* runs only on legs that a tour wanted.
 template <class Solve>
 std::vector<std::vector<int>> solve_lazily(std::size_t count, Solve&& solve, LegCache& legs, PlanningTiming& timing) {
   std::vector<std::vector<int>> tours(count);
@@ -37,7 +45,7 @@ std::vector<std::vector<int>> solve_lazily(std::size_t count, Solve&& solve, Leg
   while (true) {
     auto t0 = Clock::now();
     tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
-      if (open[k]) tours[k] = solve(k);
+      if (open[k]) tours[k] = solve(k, tours[k]);
     });
     timing.local_ms += ms_since(t0);
     LegCache::Pairs pending;
@@ -82,10 +90,11 @@ std::vector<int> hierarchical_stops(const std::vector<Viewpoint>& viewpoints, Le
   prepare(pairs, legs, config, result.timing);
   const auto local = solve_lazily(
       tasks.size(),
-      [&](std::size_t k) {
+      [&](std::size_t k, const std::vector<int>& previous) {
         tsp::SolverOptions o = options;
         o.seed = derived_seed(config.seed, 1 + static_cast<std::uint64_t>(tasks[k].subspace));
-        return local_path(tasks[k], legs, o);
+        if (!previous.empty()) o.iterations = warm_iterations(config.planning.tsp_iterations, previous.size());
+        return local_path(tasks[k], legs, o, previous);
       },
       legs, result.timing);
 
@@ -105,7 +114,14 @@ std::vector<int> global_stops(const std::vector<Viewpoint>& viewpoints, LegCache
   options.seed = derived_seed(config.seed, 0);
   options.iterations = config.planning.tsp_iterations;
   std::vector<int> stops =
-      solve_lazily(1, [&](std::size_t) { return tour_over(all, closed, legs, options); }, legs, result.timing)[0];
+      solve_lazily(
+          1,
+          [&](std::size_t, const std::vector<int>& previous) {
+            tsp::SolverOptions o = options;
+            if (!previous.empty()) o.iterations = warm_iterations(config.planning.tsp_iterations, previous.size());
+            return tour_over(all, closed, legs, o, previous);
+          },
+          legs, result.timing)[0];
   if (closed) stops.push_back(kStart);
   return stops;
 }

@@ -31,12 +31,14 @@ LegCache::Pairs legs_of(const std::vector<int>& stops);
 
 // The open path through a subspace's viewpoints from `first` to `last` (or a free end), by the
 // cached costs (all pairs checked); the viewpoint ids in flight order.
-std::vector<int> local_path(const SubspaceTask& task, const LegCache& legs, const tsp::SolverOptions& options);
+// `previous` (viewpoint ids; may be empty): a path over the same viewpoints to start from.
+std::vector<int> local_path(const SubspaceTask& task, const LegCache& legs, const tsp::SolverOptions& options,
+                            const std::vector<int>& previous = {});
 
 // One tour over `stops` from stops[0] (closed: back to it), by the cached costs; the stops in
 // flight order, starting with stops[0] (a closed tour does not repeat it).
 std::vector<int> tour_over(const std::vector<int>& stops, bool closed, const LegCache& legs,
-                           const tsp::SolverOptions& options);
+                           const tsp::SolverOptions& options, const std::vector<int>& previous = {});
 
 // Junction refinement (Algorithm 2) on the flight `stops` (stops[0] the start; when `fixed_end`
 // the last stop stays too; every leg of the flight exact). Pairs it needs go through `legs`;

@@ -131,6 +131,35 @@ TEST(TourSolver, OpenPathOnLargerAsymmetricProblemIsValidAndDeterministic) {
   EXPECT_GT(a.iterations, 0);
 }
 
+// A warm start: from a solved order with no kicks the descent has nothing to improve, so the
+// answer is that order's cost; from a poor order (nodes in index order) with no kicks it is a local
+// optimum no longer than that order; an order that is not one of the problem (a node missing, the
+// wrong start or end) is ignored, and the answer is still valid.
+TEST(TourSolver, StartsFromAGivenOrderWhenItIsOne) {
+  const CostMatrix c = random_costs(60, true, 21);
+  for (const Mode mode : {Mode::closed, Mode::fixed_end, Mode::free_end}) {
+    SolverOptions o;
+    o.seed = 4;
+    const TourResult solved = solve(c, 0, 59, mode, o);
+    SolverOptions warm;
+    warm.iterations = 0;
+    warm.initial_order = solved.order;
+    const TourResult again = solve(c, 0, 59, mode, warm);
+    expect_valid(c, again, 0, 59, mode);
+    EXPECT_NEAR(again.cost, solved.cost, 1e-9);
+    std::vector<int> poor(60);
+    std::iota(poor.begin(), poor.end(), 0);
+    warm.initial_order = poor;
+    const TourResult repaired = solve(c, 0, 59, mode, warm);
+    expect_valid(c, repaired, 0, 59, mode);
+    EXPECT_LT(repaired.cost, order_cost(c, poor, mode == Mode::closed));
+    for (std::vector<int> bad : {std::vector<int>(poor.begin(), poor.end() - 1), std::vector<int>(poor.rbegin(), poor.rend())}) {
+      warm.initial_order = bad;
+      expect_valid(c, solve(c, 0, 59, mode, warm), 0, 59, mode);
+    }
+  }
+}
+
 TEST(TourSolver, BadInputsAreNamed) {
   EXPECT_THROW(solve_tour(CostMatrix()), PlanningError);
   EXPECT_THROW(solve_tour(CostMatrix(4), 4), PlanningError);

@@ -18,8 +18,12 @@ struct IteratedResult {
   int iterations = 0;
 };
 
-// Construction, 2-opt + Or-opt, the LK style descent, then options.iterations (>= 0) double-bridge kicks, each
-// kept only when the tour after the descent is no longer than before.
+// Whether `order` lists each of 0 .. n-1 exactly once.
+bool is_tour_of(const std::vector<int>& order, int n);
+
+// Construction (or options.initial_order when it is a tour of the problem's nodes), 2-opt + Or-opt,
+// the LK style descent, then options.iterations (>= 0) double-bridge kicks, each kept only when the
+// tour after the descent is no longer than before.
 IteratedResult iterated_search(const SymmetricProblem& p, const SolverOptions& options);
 
 // Held-Karp dynamic programming on the original (possibly asymmetric) costs, O(2^n n^2).

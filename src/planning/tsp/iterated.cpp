@@ -50,9 +50,20 @@ double double_bridge(const SymmetricProblem& p, ArrayTour& t, std::mt19937_64& r
 
 }  // namespace
 
+bool is_tour_of(const std::vector<int>& order, int n) {
+  if (static_cast<int>(order.size()) != n) return false;
+  std::vector<char> seen(n, 0);
+  for (const int v : order) {
+    if (v < 0 || v >= n || seen[v]) return false;
+    seen[v] = 1;
+  }
+  return true;
+}
+
 IteratedResult iterated_search(const SymmetricProblem& p, const SolverOptions& options) {
   LocalSearch search(p, options.neighbours);
-  ArrayTour tour(greedy_edge_tour(p, search.neighbours()));
+  ArrayTour tour(is_tour_of(options.initial_order, p.n) ? options.initial_order
+                                                        : greedy_edge_tour(p, search.neighbours()));
   search.activate_all();
   search.descend_simple(tour);
   search.activate_all();

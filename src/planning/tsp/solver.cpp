@@ -84,6 +84,7 @@ std::vector<int> closed_heuristic(const CostMatrix& cost, double m, const std::v
     iterations = r.iterations;
     return std::move(r.order);
   }
+  options.initial_order.clear();  // the 2n-node problem's tours are not the caller's orders
   detail::SymmetricProblem p(2 * n);
   set_scale(p, cost, m, n);
   p.directed = true;
@@ -177,7 +178,11 @@ TourResult solve_path(const CostMatrix& cost, int start, int end, const SolverOp
   }
   std::vector<Arc> arcs{{n, start}};
   if (end >= 0) arcs.emplace_back(end, n);
-  std::vector<int> order = rotated(closed_heuristic(with_dummy, m, arcs, options, r.iterations), n);
+  SolverOptions with_z = options;  // a path to start from becomes the tour z, path...
+  const std::vector<int>& init = options.initial_order;
+  if (!init.empty() && init.front() == start && (end < 0 || init.back() == end)) with_z.initial_order.insert(with_z.initial_order.begin(), n);
+  else with_z.initial_order.clear();
+  std::vector<int> order = rotated(closed_heuristic(with_dummy, m, arcs, with_z, r.iterations), n);
   if (order[1] != start) std::reverse(order.begin() + 1, order.end());  // symmetric: either way round
   order.erase(order.begin());
   r.order = std::move(order);
