@@ -29,3 +29,5 @@ planning:
   junction_radius_m: 1.5
   refine_trials: 10000
   return_home: false   # the paper's paths are open
+trajectory:
+  max_iterations: 400   # with 200 the optimiser leaves a limit 2.2 % over and the stretch adds 19 s (873 s); 400: 834 s

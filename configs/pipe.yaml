@@ -29,4 +29,4 @@ planning:
   refine_trials: 10000
   return_home: false   # the paper's paths are open
 trajectory:
-  max_iterations: 400   # the optimiser is still improving at 200 here (Pipe 792.5 -> 788.4 s); MBS keeps 200, where more made it worse
+  max_iterations: 400   # the optimiser is still improving at 200 here (Pipe 792.5 -> 788.4 s)

@@ -131,6 +131,7 @@ StretchReport stretch_to_limits(const MinimumJerk::Knots& knots, Eigen::VectorXd
   minco.solve(knots, durations);
   std::vector<double> factor = piece_stretch_factors(minco.trajectory(), limits, dt_s);
   const double before = durations.sum();
+  const Eigen::VectorXd given = durations;
   report.worst_before = *std::max_element(factor.begin(), factor.end());
   std::vector<char> touched(factor.size(), 0);
   for (; report.rounds < rounds && *std::max_element(factor.begin(), factor.end()) > kAccept; ++report.rounds) {
@@ -162,19 +163,30 @@ StretchReport stretch_to_limits(const MinimumJerk::Knots& knots, Eigen::VectorXd
     report.global = worst * 1.0005;
     durations *= report.global;
   }
+  // The same argument for the given durations and their own worst factor: when that is the shorter
+  // flight (local rounds can push coupled neighbours over instead of settling), it is the answer.
+  if (report.worst_before > kAccept && given.sum() * report.worst_before * 1.0005 < durations.sum()) {
+    report.global = report.worst_before * 1.0005;
+    report.local_discarded = true;
+    durations = given * report.global;
+  }
   report.added_s = durations.sum() - before;
   return report;
 }
 
 std::vector<std::string> StretchReport::notes() const {
   std::vector<std::string> out;
-  if (rounds > 0) {
+  if (rounds > 0 && !local_discarded) {
     std::ostringstream s;
     s << "time-stretched " << pieces << " piece(s) by up to " << percent(largest_local) << " in " << rounds
       << " round(s): the optimiser left a limit " << percent(worst_before) << " over";
     out.push_back(s.str());
   }
-  if (global > 1.0)
+  if (local_discarded)
+    out.push_back("the optimiser left a limit " + percent(worst_before) + " over; slowing its trajectory down as a " +
+                  "whole by " + percent(global) + " was shorter than stretching pieces (" + std::to_string(rounds) +
+                  " round(s))");
+  else if (global > 1.0)
     out.push_back("time-stretched the whole trajectory by " + percent(global) +
                   " because local stretching did not meet the limits");
   if (!out.empty()) {

@@ -224,6 +224,32 @@ TEST(OptimiseTrajectory, FallbackStretchesWhatTheOptimiserLeftOverALimit) {
   for (double f : piece_stretch_factors(minco.trajectory(), limits, 0.01)) EXPECT_LE(f, 1.0 + 1e-3);
 }
 
+// Whatever the local rounds do, the answer meets the limits and is never slower than the given
+// trajectory slowed down as a whole by its worst factor (which meets them exactly).
+TEST(OptimiseTrajectory, FallbackIsNeverSlowerThanAGlobalStretch) {
+  MinimumJerk::Knots knots(6, kTrajectoryDims);
+  knots << 0, 0, 0, 0, 0, 4, 3, 0, 0.4, 1.5, 9, -3, 1, -0.3, 3.0, 14, 2, -1, 0.2, -2.0, 20, 0, 0, 0, 1.0, 26, 1, 0, 0, 2.0;
+  const LimitsConfig limits;
+  for (const double squeeze : {0.6, 1.0, 1.5}) {
+    for (const int rounds : {0, 1, 2, 8}) {
+      Eigen::VectorXd durations(5);
+      durations << 2.0 * squeeze, 2.5 * squeeze, 1.5, 2.0 * squeeze, 3.0;
+      const Eigen::VectorXd given = durations;
+      MinimumJerk minco;
+      minco.solve(knots, durations);
+      const std::vector<double> f0 = piece_stretch_factors(minco.trajectory(), limits, 0.01);
+      const double worst = *std::max_element(f0.begin(), f0.end());
+      const StretchReport report = stretch_to_limits(knots, durations, limits, 0.01, rounds);
+      minco.solve(knots, durations);
+      for (double f : piece_stretch_factors(minco.trajectory(), limits, 0.01)) EXPECT_LE(f, 1.0 + 1e-3);
+      if (worst > 1.0 + 1e-3) {
+        EXPECT_LE(durations.sum(), given.sum() * worst * 1.0005 + 1e-9) << "rounds " << rounds;
+        EXPECT_FALSE(report.notes().empty());
+      }
+    }
+  }
+}
+
 TEST(OptimiseTrajectory, APathThroughAnObstacleIsReportedNotHidden) {
   const CoveragePath path = path_of({pass_through(0, 0, 0), viewpoint(10, 0, 0, 0, 0, 0)});
   const std::vector<Vec3> wall = scenes::sample_tubes({{Vec3(5, -3, 0), Vec3(5, 3, 0), 0.3}}, 0.05);

@@ -54,12 +54,15 @@ TrajectoryResult optimise_trajectory(const CoveragePath& path, const VoxelGrid& 
 
 // The fallback on its own: stretches the durations of pieces that exceed a limit (by their own
 // factor, for up to `rounds` rounds, re-solving the trajectory through the same knots), then all of
-// them at once by the worst remaining factor, which meets every limit exactly.
+// them at once by the worst remaining factor, which meets every limit exactly; or, when that is the
+// shorter flight, all the given durations by their own worst factor, without local stretching.
 struct StretchReport {
   int rounds = 0, pieces = 0;      // local rounds run, pieces stretched
   double worst_before = 0.0;       // the worst piece's factor before
   double largest_local = 1.0;      // the largest local factor applied
   double global = 1.0;             // the global factor applied (1 = none)
+  bool local_discarded = false;    // the global factor was applied to the given durations, without
+                                   // the local stretching (it was the shorter flight)
   double added_s = 0.0;            // execution time added
   bool changed() const { return rounds > 0 || global > 1.0; }
   std::vector<std::string> notes() const;  // what it did, in words (empty when nothing)
