@@ -14,8 +14,8 @@ namespace {
 
 // Floors: below the targets of the issues (99 % viewpoint coverage, <= 180 viewpoints, clearance
 // >= the drone radius), with room for the small run-to-run spread; raise them as the planner improves.
-constexpr double kViewpointCoverageFloorPct = 99.0;  // 99.51 today
-constexpr std::size_t kViewpointCeiling = 180;  // 169 today: the issue's target
+constexpr double kViewpointCoverageFloorPct = 99.0;  // 99.22 today (the preset aims at 99.2 %)
+constexpr std::size_t kViewpointCeiling = 180;  // 160 today; 180 is the issue's target
 constexpr int kSubspacesMin = 2, kSubspacesMax = 12;
 
 TEST(SceneSmoke, PipeMeetsTheQualityFloors) {
