@@ -64,7 +64,7 @@ std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* als
     return static_cast<std::size_t>((i.z() - base.z()) * sz + (i.y() - base.y()) * sy + (i.x() - base.x()));
   };
   // The rim blocked, the inside free, then the grid's rows copied in (outside the grid is free).
-  std::vector<std::uint8_t> occ(n, 0);
+  LargeVector<std::uint8_t> occ(n, 0);
   for (int z = base.z(); z < base.z() + dims.z(); ++z)
     for (int y = base.y(); y < base.y() + dims.y(); ++y) {
       const bool rim_row = z == base.z() || z == hi.z() + 1 || y == base.y() || y == hi.y() + 1;
@@ -96,8 +96,8 @@ std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* als
   }
 
   constexpr float kInf = std::numeric_limits<float>::infinity();
-  std::vector<float> cost(n, kInf);
-  std::vector<std::uint8_t> from(n, 0xff);  // the move that reached the cell; bit 7 set = closed
+  LargeVector<float> cost(n, kInf);
+  LargeVector<std::uint8_t> from(n, 0xff);  // the move that reached the cell; bit 7 set = closed
   struct Open {
     float f, h;
     std::uint32_t cell;

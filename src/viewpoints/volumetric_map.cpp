@@ -39,7 +39,7 @@ RayOwners ray_owners(std::size_t point_count, const Decomposition& d) {
 
 void mark_internal_space(const std::vector<Vec3>& points, const RayOwners& owners, VoxelMap& map) {
   const VoxelGrid& occupied = map.occupied;
-  std::vector<std::uint8_t>& internal = map.internal.data();
+  LargeVector<std::uint8_t>& internal = map.internal.data();
   // Concurrent rays mark the same voxels; every write stores 1, so relaxed atomic stores give the
   // same set whatever the thread count.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 256), [&](const auto& r) {
@@ -70,10 +70,10 @@ struct FreeRun {
 // the voxels (a flood over every voxel took 200 ms on Pipe's 3.6 million; the runs are ~1e5).
 std::size_t mark_enclosed_space(VoxelMap& map) {
   const VoxelGrid& inflated = map.inflated;
-  std::vector<std::uint8_t>& internal = map.internal.data();
+  LargeVector<std::uint8_t>& internal = map.internal.data();
   if (internal.size() != inflated.size()) return 0;  // no map (an empty cloud)
   const Index3 d = inflated.dims();
-  const std::vector<std::uint8_t>& blocked = inflated.data();
+  const LargeVector<std::uint8_t>& blocked = inflated.data();
   const std::size_t rows = static_cast<std::size_t>(d.y()) * static_cast<std::size_t>(d.z());
   std::vector<FreeRun> runs;
   std::vector<std::size_t> row_first(rows + 1, 0);

@@ -133,7 +133,7 @@ TEST(Viewpoints, EnclosedSpaceAgreesWithAVoxelFloodOnRandomWorlds) {
           queue.push_back(n);
         }
     }
-    std::vector<std::uint8_t> expected = map.internal.data();
+    auto expected = map.internal.data();
     std::size_t expected_marked = 0;
     for (std::size_t k = 0; k < expected.size(); ++k)
       if (expected[k] == 0 && map.inflated.data()[k] == 0 && !reached[k]) expected[k] = 1, ++expected_marked;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fcplan/core/large_buffer.hpp"
 #include "fcplan/core/types.hpp"
 
 namespace fcplan {
@@ -40,8 +41,8 @@ class VoxelGrid {
   void set(const Index3& i, std::uint8_t value) {
     if (inside(i)) data_[linear(i)] = value;
   }
-  const std::vector<std::uint8_t>& data() const { return data_; }
-  std::vector<std::uint8_t>& data() { return data_; }
+  const LargeVector<std::uint8_t>& data() const { return data_; }
+  LargeVector<std::uint8_t>& data() { return data_; }
 
   // Sets every voxel that contains one of `points` to `value`.
   void mark_points(const std::vector<Vec3>& points, std::uint8_t value = 1);
@@ -54,7 +55,7 @@ class VoxelGrid {
   double resolution_ = 1.0;
   Vec3 origin_ = Vec3::Zero();
   Index3 dims_ = Index3::Zero();
-  std::vector<std::uint8_t> data_;
+  LargeVector<std::uint8_t> data_;
 };
 
 // Amanatides-Woo traversal of the voxels that the segment a -> b crosses, in order from a.

@@ -76,7 +76,7 @@ class SafeSpace {
   const VoxelGrid* internal_ = nullptr;  // null when the map has no internal voxels
   mutable std::once_flag labelled_;
   mutable std::atomic<bool> have_components_{false};
-  mutable std::vector<std::int32_t> component_;  // per voxel; -1 blocked; 0 the outer component
+  mutable LargeVector<std::int32_t> component_;  // per voxel; -1 blocked; 0 the outer component
 };
 
 }  // namespace fcplan
