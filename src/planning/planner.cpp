@@ -190,6 +190,10 @@ PlanningResult plan_coverage_path(const std::vector<Viewpoint>& viewpoints, cons
     result.timing.path_search_ms += search_ms;
     result.timing.refinement_ms = ms_since(t0) - search_ms;
   }
+  // Every leg of the flight exact (searched when blocked), whatever the moves above left: a leg
+  // still at its lower bound would be flown straight through the structure. A no-op when the
+  // steps kept their legs exact, as they should.
+  search_consecutive(stops, legs, result.timing.path_search_ms);
   check_reachable(stops, legs);
   result.path = build_path(stops, viewpoints, legs);
   result.stats.pairs = legs.pairs();

@@ -1,6 +1,7 @@
 #include "fcplan/planning/safe_space.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "fcplan/core/error.hpp"
 #include "lattice_search.hpp"
@@ -76,15 +77,15 @@ Leg SafeSpace::detour(const Vec3& a, const Vec3& b) const {
   Leg leg;
   leg.length_m = (b - a).norm();
   leg.searched = true;
-  const std::vector<Vec3> centres = astar(a, b);
-  if (centres.empty()) {
+  const std::optional<std::vector<Vec3>> inner = astar(a, b);
+  if (!inner) {
     leg.reachable = false;
     return leg;
   }
-  // The polyline a, inner centres, b; then pull the string: from each anchor jump to the farthest
-  // point of an unbroken run of visible ones.
+  // The polyline a, inner points, b, whose every hop is free; then pull the string: from each
+  // anchor jump to the farthest point of an unbroken run of visible ones.
   std::vector<Vec3> pts{a};
-  pts.insert(pts.end(), centres.begin() + 1, centres.end() - (centres.size() > 1 ? 1 : 0));
+  pts.insert(pts.end(), inner->begin(), inner->end());
   pts.push_back(b);
   std::size_t i = 0;
   while (i + 1 < pts.size()) {
@@ -131,24 +132,29 @@ std::vector<Index3> SafeSpace::lattice_path(const VoxelGrid& lattice, const Voxe
   return cells;
 }
 
-std::vector<Vec3> SafeSpace::astar(const Vec3& a, const Vec3& b) const {
+std::optional<std::vector<Vec3>> SafeSpace::astar(const Vec3& a, const Vec3& b) const {
   const Index3 s = inflated_.index_of(a), g = inflated_.index_of(b);
-  if (s == g) return {inflated_.centre_of(s)};
-  if (have_components_.load(std::memory_order_acquire) && separated(s, g)) return {};
+  if (s == g) return std::vector<Vec3>{};
+  if (have_components_.load(std::memory_order_acquire) && separated(s, g)) return std::nullopt;
   // First on the coarse lattice; its path is kept when every segment of it is free on the map's.
+  // The end cells' centres are left out: a and b themselves take their place.
   if (coarse_.size() > 0) {
     const Index3 cs = coarse_.index_of(a), cg = coarse_.index_of(b);
     if (cs != cg) {
       std::vector<Vec3> path;
       for (const Index3& c : lattice_path(coarse_, nullptr, cs, cg)) path.push_back(coarse_.centre_of(c));
-      if (!path.empty() && polyline_free(a, path, b)) return path;
+      if (!path.empty() && polyline_free(a, path, b)) return std::vector<Vec3>(path.begin() + 1, path.end() - 1);
     }
   }
   const std::vector<Index3> cells = lattice_path(inflated_, internal_, s, g);
   if (cells.empty()) {
     std::call_once(labelled_, [this] { label_components(); });
-    return {};
+    return std::nullopt;
   }
+  // Every centre, the end voxels' too: a -> its voxel's centre stays in that voxel, and lattice
+  // steps (no corner cutting) cross free voxels only, whereas a hop from a point off its voxel's
+  // centre straight to the next cell's centre can clip a blocked corner (seen on a 5-million-point
+  // MBS: a leg 0.09 m from the cloud).
   std::vector<Vec3> path;
   for (const Index3& c : cells) path.push_back(inflated_.centre_of(c));
   return path;

@@ -81,11 +81,16 @@ void polish_seams(std::vector<int>& stops, bool fixed_end, const std::vector<Vie
       if (bc < gain && bl <= eps) best = 2;
       return best != 0;
     };
-    if (!judge()) return false;
-    LegCache::Pairs used{{u, best == 1 ? first : last}};
-    if (n != kNone) used.emplace_back(p, n);
-    if (w != kNone) used.emplace_back(best == 1 ? last : first, w);
-    if (search_bounded(used, legs, search_ms) && !judge()) return false;
+    // Judged again after each search until the chosen way round uses exact legs only: exact costs
+    // can turn the choice from forward to reversed, whose legs may still be lower bounds (a blocked
+    // straight segment would then reach the flight as it is).
+    while (true) {
+      if (!judge()) return false;
+      LegCache::Pairs used{{u, best == 1 ? first : last}};
+      if (n != kNone) used.emplace_back(p, n);
+      if (w != kNone) used.emplace_back(best == 1 ? last : first, w);
+      if (!search_bounded(used, legs, search_ms)) break;
+    }
     std::vector<int> segment(stops.begin() + i, stops.begin() + j + 1);
     if (best == 2) std::reverse(segment.begin(), segment.end());
     std::vector<int> next;

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "fcplan/core/types.hpp"
@@ -47,10 +48,11 @@ class SafeSpace {
   Leg detour(const Vec3& a, const Vec3& b) const;
 
  private:
-  // The voxel centres of a lattice path from a's voxel to b's voxel (both ends included); empty
-  // when there is none. The end voxels are entered even if blocked (a start inside the inflation
-  // must still be able to leave it).
-  std::vector<Vec3> astar(const Vec3& a, const Vec3& b) const;
+  // The points strictly between a and b of a lattice path from a's voxel to b's voxel, such that
+  // every hop of the polyline a, points, b is free when a's and b's voxels are; nullopt when there
+  // is no path. The end voxels are entered even if blocked (a start inside the inflation must
+  // still be able to leave it).
+  std::optional<std::vector<Vec3>> astar(const Vec3& a, const Vec3& b) const;
   // The same on `lattice` (the map's, or the coarse one) with `also` blocked too: growing windows
   // around the ends, then the whole domain.
   std::vector<Index3> lattice_path(const VoxelGrid& lattice, const VoxelGrid* also, const Index3& s, const Index3& g) const;
