@@ -3,7 +3,7 @@
 and writes a table in the shape of the paper's Table I beside the original implementation's figures
 (../shared/BENCHMARK.md), plus the Table II ablations and a scaling run.
 
-Usage: scripts/bench.py [--build build] [--runs 5] [--scenes pipe,christ,mbs] [--no-ablation] [--no-scaling]
+Usage: scripts/bench.py [--build build] [--runs 5] [--scenes pipe,christ,mbs] [--no-ablation] [--no-scaling] [--no-full-scale]
 Writes docs/benchmark.md (the "Planner" part; other sections of the file are kept) and bench/results.json.
 Only the Python standard library is used."""
 import argparse
@@ -250,6 +250,20 @@ def scaling_runs(cli, tmp):
     return out
 
 
+def full_scale_run(build, tmp):
+    """The 5-million-point case (issue 9): the FullScale gtest densifies MBS to 5 M points, runs
+    `fcplan plan` on it in a child process and reports the child's wall time and peak memory."""
+    out = os.path.join(tmp, "full_scale.json")
+    env = dict(os.environ, FCPLAN_FULL_SCALE="1", FCPLAN_FULL_SCALE_JSON=out)
+    print("bench: the 5-million-point case (FullScale test, a few minutes)", file=sys.stderr)
+    p = subprocess.run([os.path.join(build, "tests", "fcplan_tests"), "--gtest_filter=FullScale.*"], env=env,
+                       capture_output=True, text=True)
+    if not os.path.exists(out):
+        return {"error": (p.stdout + p.stderr).strip().splitlines()[-1:] or ["no output"]}
+    with open(out) as f:
+        return json.load(f)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
@@ -257,6 +271,7 @@ def main():
     ap.add_argument("--scenes", default="pipe,christ,mbs")
     ap.add_argument("--no-ablation", action="store_true")
     ap.add_argument("--no-scaling", action="store_true")
+    ap.add_argument("--no-full-scale", action="store_true")
     ap.add_argument("--markdown", default=os.path.join(ROOT, "docs", "benchmark.md"))
     ap.add_argument("--json", default=os.path.join(ROOT, "bench", "results.json"))
     args = ap.parse_args()
@@ -294,6 +309,7 @@ def main():
             ablation[scene] = row
 
     scaling = [] if args.no_scaling else scaling_runs(cli, tmp)
+    full = None if args.no_full_scale else full_scale_run(args.build, tmp)
 
     md = ["<!-- BEGIN planner benchmark (written by scripts/bench.py; edit the script, not this part) -->",
           "## Planner: Table I shape",
@@ -335,6 +351,19 @@ def main():
             md.append(f"| {label} | {get(r, 'counts.points')} | {fmt(to_path_ms(r))} | {fmt(get(r, 'timings_ms.decomposition'))} / {fmt(mapvp)} / "
                       f"{fmt(get(r, 'timings_ms.planning'))} | {get(r, 'counts.viewpoints')} | {fmt(get(r, 'planning.path_length_m'))} | "
                       f"{fmt(get(r, 'metrics.viewpoint_coverage'), 2)} |")
+    if full:
+        r = full.get("report", {})
+        md += ["", "## Five million points", "",
+               "MBS (mbs_full.pcd) densified to 5,000,000 points by jittered resampling of its surface (tests/pipeline/full_scale_test.cpp), "
+               "planned by `fcplan plan` with the MBS preset in a child process, one run; peak memory is the child's ru_maxrss.", ""]
+        if "error" in full:
+            md.append(f"Failed: {' '.join(full['error'])}")
+        else:
+            md += ["| points | wall (s) | peak RSS (MB) | read / to path / eval (ms) | viewpoints | vp coverage (%) | traj. coverage (%) |",
+                   "| --- | --- | --- | --- | --- | --- | --- |",
+                   f"| {full['points']} | {full['wall_s']:.1f} | {full['peak_rss_mb']:.0f} | {fmt(get(r, 'timings_ms.read'))} / {fmt(to_path_ms(r))} / "
+                   f"{fmt(get(r, 'timings_ms.eval'))} | {get(r, 'counts.viewpoints')} | {fmt(get(r, 'metrics.viewpoint_coverage'), 2)} | "
+                   f"{fmt(get(r, 'metrics.trajectory_coverage'), 2)} |"]
     md.append("<!-- END planner benchmark -->")
 
     os.makedirs(os.path.dirname(args.json), exist_ok=True)
@@ -342,7 +371,8 @@ def main():
         json.dump({"machine": machine(), "date": time.strftime("%Y-%m-%d"), "runs": args.runs, "scenes": results,
                    "ablation": ablation, "notes": notes,
                    "scaling": [{"cloud": label, "points": get(r, "counts.points"), "to_path_ms": to_path_ms(r),
-                                "viewpoints": get(r, "counts.viewpoints")} for label, r in scaling]}, f, indent=1)
+                                "viewpoints": get(r, "counts.viewpoints")} for label, r in scaling],
+                   "full_scale": {k: v for k, v in (full or {}).items() if k != "report"}}, f, indent=1)
     write_section(args.markdown, "\n".join(md))
     print("\n".join(md))
     shutil.rmtree(tmp, ignore_errors=True)

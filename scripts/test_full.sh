@@ -13,11 +13,20 @@ echo "== [1/3] long fuzzing"
 if [[ -f fuzz/CMakeLists.txt ]]; then scripts/fuzz.sh long "${FUZZ_SECONDS:-600}"; else echo "no fuzz targets"; fi
 
 echo "== [2/3] ThreadSanitizer (build-tsan)"
+# -O1 -g1 as in the other sanitizer builds (run_tests.sh): far faster to compile here, and what the
+# sanitizers recommend.
 cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFCPLAN_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="-fsanitize=thread -fno-omit-frame-pointer" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
 cmake --build build-tsan -j "$jobs" --target fcplan_tests
+# The tests of the stages with parallel loops (oneTBB): skeleton (Decomposition), viewpoints and
+# the visibility they share with evaluation (Viewpoints, Occupancy, Coverage, Evaluate, Clearance),
+# planning (Planner, SafeSpace, the tour solver's determinism), trajectory, and the end-to-end
+# determinism of the command line (built with TSan too). The one-versus-all-threads tests alone
+# were 8 tests; these are 55, a few minutes under TSan here.
+tsan_filter='*Thread*:*Determin*:*Parallel*:Decomposition.*:Viewpoints.*:Occupancy.*:Coverage.*:Evaluate.*:Clearance.*:Planner.*:SafeSpace.*:OptimiseTrajectory.*'
 TSAN_OPTIONS="suppressions=$PWD/scripts/tsan.supp halt_on_error=1 second_deadlock_stack=1" \
-  build-tsan/tests/fcplan_tests --gtest_filter='*Thread*:*Determin*:*Parallel*' --gtest_brief=1
+  build-tsan/tests/fcplan_tests --gtest_filter="$tsan_filter" --gtest_brief=1
 
 echo "== [3/3] the 5-million-point case"
 FCPLAN_FULL_SCALE=1 "$build"/tests/fcplan_tests --gtest_filter='*FullScale*' --gtest_brief=1
