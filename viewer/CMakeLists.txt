@@ -12,9 +12,31 @@ add_test(NAME viewer.fixture COMMAND fcplan_view_fixture ${out}/tower.html)
 add_test(NAME viewer.fixture_large COMMAND fcplan_view_fixture ${out}/tower-large.html --spacing 0.07)
 set_tests_properties(viewer.fixture viewer.fixture_large PROPERTIES FIXTURES_SETUP viewer_html)
 
+# A real plan: the Pipe scene of the shared benchmark data with its preset, through `fcplan plan`
+# (view.html with everything a plan folder holds). Missing ../shared data FAILS this test, and so the
+# browser test that needs it; nothing is skipped.
+if(FCPLAN_BUILD_APPS)
+  add_test(NAME viewer.pipe_plan
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:fcplan_cli> -DSHARED=${FCPLAN_SHARED_DIR}
+            -DSCENE=scenes/pipe.pcd -DCONFIG=${PROJECT_SOURCE_DIR}/configs/pipe.yaml -DOUT=${out}/pipe-plan
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/test/plan_shared_scene.cmake)
+  set_tests_properties(viewer.pipe_plan PROPERTIES FIXTURES_SETUP viewer_pipe TIMEOUT 600)
+endif()
+
 if(FCPLAN_BUILD_VIEWER)
   add_test(NAME viewer.browser
     COMMAND ${FCPLAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/test/run.mjs ${out}/tower.html
             --large ${out}/tower-large.html --shots ${out}/shots)
   set_tests_properties(viewer.browser PROPERTIES FIXTURES_REQUIRED viewer_html TIMEOUT 300)
+  # The same checks on the Pipe plan, and the README's picture of it, 420 s into its 788 s flight
+  # (docs/pipe-view.png is a copy of pipe.png; docs/viewer.md says how to regenerate it).
+  if(FCPLAN_BUILD_APPS)
+    add_test(NAME viewer.browser_pipe
+      COMMAND ${FCPLAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/test/run.mjs ${out}/pipe-plan/view.html
+              --shots ${out}/shots-pipe --picture ${out}/pipe.png --picture-time 420)
+    # Software WebGL takes both cores: one browser at a time.
+    set_tests_properties(viewer.browser_pipe PROPERTIES FIXTURES_REQUIRED viewer_pipe TIMEOUT 300
+                         RESOURCE_LOCK viewer_browser)
+    set_tests_properties(viewer.browser PROPERTIES RESOURCE_LOCK viewer_browser)
+  endif()
 endif()

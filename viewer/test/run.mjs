@@ -4,8 +4,11 @@
 // switch does, hovering a viewpoint names it, orbit and zoom move the view, and playing the timeline
 // raises the coverage figure up to the report's trajectory coverage. The time to open is printed.
 //
-//   node viewer/test/run.mjs VIEW.html [--large BIG.html] [--shots DIR]
+//   node viewer/test/run.mjs VIEW.html [--large BIG.html] [--shots DIR] [--picture OUT.png [--picture-time S]]
 //
+// --picture saves, after the checks, a 1600x900 picture of the whole page (the panel too), framed as
+// on opening, at S seconds into the flight (default: its end); the README's picture of the Pipe
+// scene is this one (docs/viewer.md says how to regenerate it).
 // Exit code 0 when every check passed, 1 otherwise (a missing chromium is a failure, not a skip).
 import fs from 'node:fs';
 import path from 'node:path';
@@ -13,14 +16,16 @@ import { PNG } from 'pngjs';
 import { launch, openView, settle } from './browser.mjs';
 
 const argv = process.argv.slice(2);
-const opts = { html: null, large: null, shots: null };
+const opts = { html: null, large: null, shots: null, picture: null, pictureTime: null };
 for (let i = 0; i < argv.length; i++) {
   if (argv[i] === '--large') opts.large = argv[++i];
   else if (argv[i] === '--shots') opts.shots = argv[++i];
+  else if (argv[i] === '--picture') opts.picture = argv[++i];
+  else if (argv[i] === '--picture-time') opts.pictureTime = Number(argv[++i]);
   else opts.html = argv[i];
 }
 if (!opts.html) {
-  console.error('usage: node viewer/test/run.mjs VIEW.html [--large BIG.html] [--shots DIR]');
+  console.error('usage: node viewer/test/run.mjs VIEW.html [--large BIG.html] [--shots DIR] [--picture OUT.png [--picture-time S]]');
   process.exit(2);
 }
 
@@ -191,6 +196,24 @@ async function run() {
 
     check(errors.length === 0, `no console errors${errors.length ? ': ' + errors.join(' | ') : ''}`);
     check(external.length === 0, `no network requests${external.length ? ': ' + external.slice(0, 3).join(', ') : ''}`);
+
+    if (opts.picture) {
+      const narrow = await page.evaluate(() => document.getElementById('view').clientWidth);
+      await page.setViewportSize({ width: 1600, height: 900 });
+      // The page resizes its canvas from a ResizeObserver: frame the view once it has.
+      await page.waitForFunction((w) => document.getElementById('view').clientWidth > w, narrow, { timeout: 10000 });
+      await settle(page);
+      await page.evaluate((time) => {
+        const v = window.fcplanViewer;
+        v.setMode('subspace');
+        v.frameAll();
+        v.seek(time === null ? v.flight.end : v.flight.start + time);
+      }, opts.pictureTime);
+      await settle(page);
+      fs.mkdirSync(path.dirname(path.resolve(opts.picture)), { recursive: true });
+      await page.screenshot({ path: opts.picture });
+      check(luminanceStd(decode(fs.readFileSync(opts.picture))) > 12, `saved the picture ${opts.picture} (not blank)`);
+    }
 
     if (opts.large) {
       const { wallMs: w2, pageMs: p2 } = await openView(browser.context, opts.large);
