@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "fcplan/io/mission/qgc_plan.hpp"
 #include "mission_test_support.hpp"
 #include "qgc_plan_validator.hpp"
 #include "test_support.hpp"
@@ -53,6 +55,40 @@ TEST(MissionCli, ExportsAllFormatsWithTheCheckSummary) {
   for (const auto& w : check["exports"][0]["warnings"]) gimbal += w["code"] == "gimbal_range";
   EXPECT_EQ(gimbal, 8);
   for (int k = 0; k < 8; ++k) EXPECT_NE(r.err.find("viewpoint " + std::to_string(k) + " "), std::string::npos) << k;
+}
+
+// --home moves takeoff and landing and makes every height relative to it (issue 10: "Home is the
+// start position unless --home x,y,z says otherwise; altitudes are relative to it").
+TEST(MissionCli, HomeOptionMovesTakeoffLandingAndTheHeightDatum) {
+  const auto dir = test::temp_dir("cli-home");
+  test::write_plan(dir, test::ring_plan());  // starts and ends at (12, 0, 0); viewpoints at z = 6
+  const auto r = run(dir.string() + " --origin 47.3977,8.5456,488 --format qgc --home 14,0,1", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(dir / "mission.plan");
+  const auto plan = nlohmann::json::parse(in);
+  const auto geo = io::Georeference::local_tangent(test::test_origin(), 90.0);
+  const auto& home = plan["mission"]["plannedHomePosition"];
+  const Vec3 home_back = geo.to_local({home[0].get<double>(), home[1].get<double>(), home[2].get<double>()});
+  EXPECT_LT((home_back - Vec3(14, 0, 1)).norm(), 0.01);
+  const auto& items = plan["mission"]["items"];
+  const auto at = [&](const nlohmann::json& it) {
+    return geo.to_local({it["params"][4].get<double>(), it["params"][5].get<double>(), home[2].get<double>()});
+  };
+  EXPECT_EQ(items.front()["command"], io::mav::NAV_TAKEOFF);
+  EXPECT_LT((at(items.front()) - Vec3(14, 0, 1)).head<2>().norm(), 0.01);
+  // The 8 viewpoints and the 2 climb points are 6 m up in the plan: 5 m above this home.
+  int at_five = 0;
+  for (const auto& it : items)
+    if (it["command"] == io::mav::NAV_WAYPOINT && std::abs(it["params"][6].get<double>() - 5.0) < 0.01) ++at_five;
+  EXPECT_EQ(at_five, 10);
+  // The path ends at its start, not at this home: no landing is invented, and the check says why.
+  EXPECT_NE(items.back()["command"], io::mav::NAV_LAND);
+  std::ifstream check_in(dir / "mission_check.json");
+  const auto check = nlohmann::json::parse(check_in);
+  std::string codes;
+  for (const auto& w : check["exports"][0]["warnings"]) codes += w["code"].get<std::string>() + " ";
+  EXPECT_NE(codes.find("start_not_home"), std::string::npos) << codes;
+  EXPECT_NE(codes.find("no_return"), std::string::npos) << codes;
 }
 
 TEST(MissionCli, WarnsLoudlyWhenThePathDoesNotReturn) {
