@@ -1,8 +1,10 @@
-// The viewer's browser test: opens the view.html of a synthetic plan (viewer/test/make_fixture.cpp)
-// in Debian's chromium (software WebGL) and checks what a person would: the page opens without
-// errors or network, the canvas shows something, every layer switch changes the picture, the colour
-// switch does, hovering a viewpoint names it, orbit and zoom move the view, and playing the timeline
-// raises the coverage figure up to the report's trajectory coverage. The time to open is printed.
+// The viewer's browser test: opens a view.html (a synthetic plan from viewer/test/make_fixture.cpp,
+// or a real one such as the Pipe scene's) in Debian's chromium (software WebGL) and checks what a
+// person would: the page opens without errors or network, the canvas shows something, every layer
+// switch changes the picture, the panel shows the report's figures and stage times, the colour
+// switch works, hovering a viewpoint names it, orbit, zoom and pan move the view, and playing the
+// timeline raises the coverage figure up to the report's trajectory coverage. The time to open is
+// printed.
 //
 //   node viewer/test/run.mjs VIEW.html [--large BIG.html] [--shots DIR] [--picture OUT.png [--picture-time S]]
 //
@@ -125,6 +127,20 @@ async function run() {
       check(back < 0.0005, `showing layer "${id}" again restores the picture (${(100 * back).toFixed(3)} % differ)`);
     }
 
+    // The side panel: the report's key figures and the computation time of each stage.
+    const panel = await page.evaluate(() => ({
+      figures: document.getElementById('figures').textContent,
+      timings: document.querySelectorAll('#timings .timing').length,
+    }));
+    const m = info.report.metrics, t = info.report.timings_ms || {};
+    const fig = (v, d) => v.toLocaleString('en-US', { minimumFractionDigits: d, maximumFractionDigits: d });
+    const shown = [fig(m.trajectory_coverage, 2), fig(m.path_length_m, 1), fig(m.execution_time_s, 1)];
+    check(shown.every((v) => panel.figures.includes(v)),
+      `the panel shows the report's coverage, path length and flight time (${shown.join(', ')})`);
+    const stages = ['decomposition', 'viewpoints', 'planning', 'trajectory', 'path_total'].filter((k) => typeof t[k] === 'number');
+    check(stages.length === 5 && panel.timings === stages.length,
+      `the panel shows the computation time of each stage (${panel.timings} rows for ${stages.join(', ')})`);
+
     // The colour switch.
     await page.click('#colour-mode label:has(#colour-seen)');
     const seen = await shot('colour-seen');
@@ -170,6 +186,21 @@ async function run() {
     check(changed(base, await shot('orbit')) > 0.01, 'dragging orbits the view');
     await page.mouse.wheel(0, -400);
     check(changed(base, await shot('zoom')) > 0.01, 'the wheel zooms');
+    // A pan moves every viewpoint on screen the way of the drag (an orbit would move the near and
+    // the far side in opposite directions).
+    const screen = () => page.evaluate(() => {
+      const v = window.fcplanViewer;
+      return Array.from({ length: v.state.viewpointCount }, (_, i) => v.viewpointScreen(i));
+    });
+    const before = await screen();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down({ button: 'right' });
+    await page.mouse.move(box.x + box.width / 2 + 150, box.y + box.height / 2 + 40, { steps: 6 });
+    await page.mouse.up({ button: 'right' });
+    await settle(page);
+    const after = await screen();
+    const along = before.map((b, i) => (after[i].x - b.x) * 150 + (after[i].y - b.y) * 40).filter((_, i) => before[i].inFront);
+    check(along.length > 0 && along.every((d) => d > 0), `right-dragging pans the view (${along.filter((d) => d > 0).length} of ${along.length} viewpoints moved with the drag)`);
     await page.keyboard.press('f');
     check(changed(base, await shot('frame')) < 0.002, 'F frames the scene as it opened');
 
