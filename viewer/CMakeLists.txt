@@ -38,5 +38,8 @@ if(FCPLAN_BUILD_VIEWER)
     set_tests_properties(viewer.browser_pipe PROPERTIES FIXTURES_REQUIRED viewer_pipe TIMEOUT 300
                          RESOURCE_LOCK viewer_browser)
     set_tests_properties(viewer.browser PROPERTIES RESOURCE_LOCK viewer_browser)
+    # The browser tests and the plan they wait for are the longest chain of the suite (a minute or
+    # more each): a fresh build's first ctest (no timings recorded yet) starts them first.
+    set_tests_properties(viewer.pipe_plan viewer.browser viewer.browser_pipe PROPERTIES COST 1000)
   endif()
 endif()
