@@ -121,7 +121,8 @@ async function run() {
       await page.click(`label[for=layer-${id}]`);
       const off = await shot(`layer-${id}-off`);
       const d = changed(base, off);
-      check(d > 0.0005, `hiding layer "${id}" changes the picture (${(100 * d).toFixed(2)} % of pixels)`);
+      // At least about a hundred pixels (0.01 %): the drone, far off at the start of a long flight, is small.
+      check(d > 0.0001, `hiding layer "${id}" changes the picture (${(100 * d).toFixed(2)} % of pixels)`);
       await page.click(`label[for=layer-${id}]`);
       const back = changed(base, await shot(`layer-${id}-on`));
       check(back < 0.0005, `showing layer "${id}" again restores the picture (${(100 * back).toFixed(3)} % differ)`);
