@@ -157,7 +157,8 @@ struct TrajectoryConfig {
   int max_iterations = 200;            // L-BFGS iterations over all stages (a count, never a time)
   double sample_dt_s = 0.1;            // trajectory.csv sampling
   int samples_per_piece = 8;           // penalty sample intervals per piece (the constraint points)
-  double max_piece_length_m = 6.0;     // a stretch longer than this is split into several pieces
+  double max_piece_length_m = 5.0;     // a stretch longer than this is split into several pieces (6 m:
+                                       // Pipe / Christ / MBS fly 8.6 / 4.3 / 15.8 s longer)
   double corridor_growth_m = 3.0;      // how far a corridor box may grow beyond its stretch, per face
   double corridor_margin_m = 0.1;      // the penalty keeps the trajectory this far inside its corridor
   double energy_weight = 0.01;         // weight of the integrated squared jerk (regularises free knots)
