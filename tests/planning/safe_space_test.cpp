@@ -4,6 +4,7 @@
 #include <random>
 
 #include "fcplan/planning/safe_space.hpp"
+#include "free_space_oracle.hpp"
 #include "planning_fixtures.hpp"
 
 namespace fcplan {
@@ -89,36 +90,10 @@ TEST(SafeSpace, LegsInRandomBoxWorldsAreFreeAndFoundWhenConnected) {
           for (int x = lo.x(); x < std::min(d.x(), lo.x() + size.x()); ++x) map.inflated.set({x, y, z}, 1);
     }
     // The oracle: free components, 6-connected, the outside of the grid one of them.
-    std::vector<int> label(map.inflated.size(), -1);
-    int labels = 0;
-    for (std::size_t seed = 0; seed < label.size(); ++seed) {
-      if (label[seed] >= 0 || map.inflated.data()[seed]) continue;
-      std::vector<Index3> queue{map.inflated.unlinear(seed)};
-      label[seed] = labels;
-      while (!queue.empty()) {
-        const Index3 c = queue.back();
-        queue.pop_back();
-        for (int axis = 0; axis < 3; ++axis)
-          for (int step = -1; step <= 1; step += 2) {
-            Index3 n = c;
-            n[axis] += step;
-            if (!map.inflated.inside(n) || map.inflated.get(n) || label[map.inflated.linear(n)] >= 0) continue;
-            label[map.inflated.linear(n)] = labels;
-            queue.push_back(n);
-          }
-      }
-      ++labels;
-    }
-    std::vector<int> outer(labels, 0);  // components with a voxel on the grid's faces are one
-    for (std::size_t k = 0; k < label.size(); ++k) {
-      const Index3 c = map.inflated.unlinear(k);
-      if (label[k] >= 0 && (c.x() == 0 || c.y() == 0 || c.z() == 0 || c.x() + 1 == d.x() || c.y() + 1 == d.y() ||
-                            c.z() + 1 == d.z()))
-        outer[label[k]] = 1;
-    }
+    const auto oracle = test::free_components(map.inflated, [&](const Index3& c) { return map.inflated.get(c) == 0; });
     const auto component = [&](const Vec3& p) {
-      const int l = label[map.inflated.linear(map.inflated.index_of(p))];
-      return outer[l] ? -1 : l;
+      const int l = oracle.label[map.inflated.linear(map.inflated.index_of(p))];
+      return oracle.outside[l] ? -1 : l;
     };
     const SafeSpace space(map);
     for (int pair = 0; pair < 40; ++pair) {

@@ -12,6 +12,7 @@
 #include "fcplan/skeleton/decomposition.hpp"
 #include "fcplan/viewpoints/steps.hpp"
 #include "fcplan/viewpoints/viewpoints.hpp"
+#include "free_space_oracle.hpp"
 #include "viewpoint_test_support.hpp"
 
 namespace fcplan {
@@ -106,37 +107,15 @@ TEST(Viewpoints, EnclosedSpaceAgreesWithAVoxelFloodOnRandomWorlds) {
     const double blocked_share = 0.45 + 0.02 * (world % 10);
     for (auto& v : map.inflated.data()) v = (rng() % 1000) < blocked_share * 1000 ? 1 : 0;
     for (auto& v : map.internal.data()) v = (rng() % 1000) < 30 ? 1 : 0;
-    // The oracle: breadth-first flood over free voxels from every free voxel on a face.
-    const Index3 d = map.inflated.dims();
-    std::vector<char> reached(map.inflated.size(), 0);
-    std::vector<Index3> queue;
-    const auto is_free = [&](const Index3& c) {
+    // The oracle: the free components by breadth-first floods; those off the grid's faces are enclosed.
+    const auto oracle = test::free_components(map.inflated, [&](const Index3& c) {
       const std::size_t k = map.inflated.linear(c);
       return map.inflated.data()[k] == 0 && map.internal.data()[k] == 0;
-    };
-    for (int z = 0; z < d.z(); ++z)
-      for (int y = 0; y < d.y(); ++y)
-        for (int x = 0; x < d.x(); ++x) {
-          const Index3 c(x, y, z);
-          const bool face = x == 0 || y == 0 || z == 0 || x + 1 == d.x() || y + 1 == d.y() || z + 1 == d.z();
-          if (face && is_free(c)) reached[map.inflated.linear(c)] = 1, queue.push_back(c);
-        }
-    while (!queue.empty()) {
-      const Index3 c = queue.back();
-      queue.pop_back();
-      for (int axis = 0; axis < 3; ++axis)
-        for (int step = -1; step <= 1; step += 2) {
-          Index3 n = c;
-          n[axis] += step;
-          if (!map.inflated.inside(n) || !is_free(n) || reached[map.inflated.linear(n)]) continue;
-          reached[map.inflated.linear(n)] = 1;
-          queue.push_back(n);
-        }
-    }
+    });
     auto expected = map.internal.data();
     std::size_t expected_marked = 0;
     for (std::size_t k = 0; k < expected.size(); ++k)
-      if (expected[k] == 0 && map.inflated.data()[k] == 0 && !reached[k]) expected[k] = 1, ++expected_marked;
+      if (oracle.label[k] >= 0 && !oracle.outside[oracle.label[k]]) expected[k] = 1, ++expected_marked;
     ASSERT_GT(expected_marked, 0u) << "world " << world << " has no pocket: the test would prove nothing";
     EXPECT_EQ(mark_enclosed_space(map), expected_marked) << "world " << world;
     EXPECT_EQ(map.internal.data(), expected) << "world " << world;
