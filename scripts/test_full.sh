@@ -23,7 +23,8 @@ cmake --build build-tsan -j "$jobs" --target fcplan_tests
 # the visibility they share with evaluation (Viewpoints, Occupancy, Coverage, Evaluate, Clearance),
 # planning (Planner, SafeSpace, the tour solver's determinism), trajectory, and the end-to-end
 # determinism of the command line (built with TSan too). The one-versus-all-threads tests alone
-# were 8 tests; these are 55, a few minutes under TSan here.
+# were 8 tests; these are 59 (Parallel.* checks that two threads really run), a few minutes under TSan here.
+# Debian's libtbb is not instrumented: TSan misses every loop's fork and join (docs/input.md).
 tsan_filter='*Thread*:*Determin*:*Parallel*:Decomposition.*:Viewpoints.*:Occupancy.*:Coverage.*:Evaluate.*:Clearance.*:Planner.*:SafeSpace.*:OptimiseTrajectory.*'
 TSAN_OPTIONS="suppressions=$PWD/scripts/tsan.supp halt_on_error=1 second_deadlock_stack=1" \
   build-tsan/tests/fcplan_tests --gtest_filter="$tsan_filter" --gtest_brief=1
