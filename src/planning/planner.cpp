@@ -19,13 +19,6 @@ constexpr int kPolishPasses = 50;  // seam polishing stops earlier when a pass f
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-// The kicks of a re-solve that starts from the last tour: a quarter of a fresh solve's (the default
-// budget is 4 per node, at least 200; a re-solve's costs differ only in the legs just searched).
-int warm_iterations(int configured, std::size_t nodes) {
-  if (configured >= 0) return std::max(1, configured / 4);
-  return std::max(50, static_cast<int>(nodes));
-}
-
 // The legs between consecutive stops, exact, timed into `search_ms`.
 void search_consecutive(const std::vector<int>& stops, LegCache& legs, double& search_ms) {
   const auto t0 = Clock::now();
@@ -93,7 +86,6 @@ std::vector<int> hierarchical_stops(const std::vector<Viewpoint>& viewpoints, Le
       [&](std::size_t k, const std::vector<int>& previous) {
         tsp::SolverOptions o = options;
         o.seed = derived_seed(config.seed, 1 + static_cast<std::uint64_t>(tasks[k].subspace));
-        if (!previous.empty()) o.iterations = warm_iterations(config.planning.tsp_iterations, previous.size());
         return local_path(tasks[k], legs, o, previous);
       },
       legs, result.timing);
@@ -116,11 +108,7 @@ std::vector<int> global_stops(const std::vector<Viewpoint>& viewpoints, LegCache
   std::vector<int> stops =
       solve_lazily(
           1,
-          [&](std::size_t, const std::vector<int>& previous) {
-            tsp::SolverOptions o = options;
-            if (!previous.empty()) o.iterations = warm_iterations(config.planning.tsp_iterations, previous.size());
-            return tour_over(all, closed, legs, o, previous);
-          },
+          [&](std::size_t, const std::vector<int>& previous) { return tour_over(all, closed, legs, options, previous); },
           legs, result.timing)[0];
   if (closed) stops.push_back(kStart);
   return stops;

@@ -126,6 +126,7 @@ std::string percent(double factor) {
 StretchReport stretch_to_limits(const MinimumJerk::Knots& knots, Eigen::VectorXd& durations, const LimitsConfig& limits,
                                 double dt_s, int rounds) {
   constexpr double kAccept = 1.0 + 1e-3;  // numerically at the limit
+  constexpr double kGlobalMargin = 1.0005;  // a global stretch's factor over the worst piece's
   StretchReport report;
   MinimumJerk minco;
   minco.solve(knots, durations);
@@ -160,13 +161,13 @@ StretchReport stretch_to_limits(const MinimumJerk::Knots& knots, Eigen::VectorXd
     // With the knots fixed and rest at both ends, the minimum-jerk trajectory for durations s T is the
     // original slowed down by s: speed / s, acceleration / s^2, jerk / s^3, rates / s. The worst
     // piece's factor therefore meets every limit everywhere.
-    report.global = worst * 1.0005;
+    report.global = worst * kGlobalMargin;
     durations *= report.global;
   }
   // The same argument for the given durations and their own worst factor: when that is the shorter
   // flight (local rounds can push coupled neighbours over instead of settling), it is the answer.
-  if (report.worst_before > kAccept && given.sum() * report.worst_before * 1.0005 < durations.sum()) {
-    report.global = report.worst_before * 1.0005;
+  if (report.worst_before > kAccept && before * report.worst_before * kGlobalMargin < durations.sum()) {
+    report.global = report.worst_before * kGlobalMargin;
     report.local_discarded = true;
     durations = given * report.global;
   }

@@ -72,8 +72,12 @@ void set_scale(detail::SymmetricProblem& p, const CostMatrix& cost, double max_c
 std::vector<int> closed_heuristic(const CostMatrix& cost, double m, const std::vector<Arc>& arcs,
                                   SolverOptions options, int& iterations) {
   const int n = cost.size();
+  const bool symmetric = cost.is_symmetric();
+  if (!symmetric) options.initial_order.clear();  // the 2n-node problem's tours are not the caller's orders
   if (options.iterations < 0) options.iterations = std::max(200, 4 * (n - static_cast<int>(!arcs.empty())));
-  if (cost.is_symmetric()) {
+  // A start from a given order needs a quarter of the kicks (SolverOptions::initial_order).
+  if (detail::is_tour_of(options.initial_order, n)) options.iterations = (options.iterations + 3) / 4;
+  if (symmetric) {
     detail::SymmetricProblem p(n);
     set_scale(p, cost, m, n);
     for (int i = 0; i < n; ++i)
@@ -84,7 +88,6 @@ std::vector<int> closed_heuristic(const CostMatrix& cost, double m, const std::v
     iterations = r.iterations;
     return std::move(r.order);
   }
-  options.initial_order.clear();  // the 2n-node problem's tours are not the caller's orders
   detail::SymmetricProblem p(2 * n);
   set_scale(p, cost, m, n);
   p.directed = true;
@@ -180,8 +183,10 @@ TourResult solve_path(const CostMatrix& cost, int start, int end, const SolverOp
   if (end >= 0) arcs.emplace_back(end, n);
   SolverOptions with_z = options;  // a path to start from becomes the tour z, path...
   const std::vector<int>& init = options.initial_order;
-  if (!init.empty() && init.front() == start && (end < 0 || init.back() == end)) with_z.initial_order.insert(with_z.initial_order.begin(), n);
-  else with_z.initial_order.clear();
+  if (!init.empty() && init.front() == start && (end < 0 || init.back() == end))
+    with_z.initial_order.insert(with_z.initial_order.begin(), n);
+  else
+    with_z.initial_order.clear();
   std::vector<int> order = rotated(closed_heuristic(with_dummy, m, arcs, with_z, r.iterations), n);
   if (order[1] != start) std::reverse(order.begin() + 1, order.end());  // symmetric: either way round
   order.erase(order.begin());

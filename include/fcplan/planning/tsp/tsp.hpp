@@ -47,8 +47,9 @@ struct SolverOptions {
   int neighbours = 10;        // candidate neighbours per node (nearest by cost)
   // A tour or path to start from instead of the greedy construction, in the form solve_tour or
   // solve_path returns (every node once, from the start; a path ends at its fixed end). For
-  // re-solving a problem whose costs changed a little: the descent repairs it, so fewer kicks do.
-  // Used for symmetric costs only; ignored (construction) when it is not such an order.
+  // re-solving a problem whose costs changed a little: the descent repairs it, so a quarter of the
+  // kicks (of `iterations`, automatic or not) is spent. Used for symmetric costs only; ignored
+  // (construction, the full budget) when it is not such an order.
   std::vector<int> initial_order;
   int exact_max_nodes = 12;   // problems this small are solved exactly (at most 16)
 };
