@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "fcplan/core/error.hpp"
+#include "fcplan/geometry/free_components.hpp"
 #include "lattice_search.hpp"
 
 namespace fcplan {
@@ -186,35 +187,14 @@ std::optional<std::vector<Vec3>> SafeSpace::astar(const Vec3& a, const Vec3& b) 
 }
 
 void SafeSpace::label_components() const {
-  const Index3& d = inflated_.dims();
+  const FreeComponents free = free_components(inflated_, internal_);
   component_.assign(inflated_.size(), -1);
-  std::vector<std::size_t> queue;
-  const auto flood = [&](std::size_t seed, std::int32_t label) {
-    component_[seed] = label;
-    queue.assign(1, seed);
-    while (!queue.empty()) {
-      const Index3 c = inflated_.unlinear(queue.back());
-      queue.pop_back();
-      for (const Index3& step : {Index3(1, 0, 0), Index3(-1, 0, 0), Index3(0, 1, 0), Index3(0, -1, 0),
-                                 Index3(0, 0, 1), Index3(0, 0, -1)}) {
-        const Index3 n = c + step;
-        if (!inflated_.inside(n) || blocked(n)) continue;
-        const std::size_t k = inflated_.linear(n);
-        if (component_[k] >= 0) continue;
-        component_[k] = label;
-        queue.push_back(k);
-      }
+  for (std::size_t row = 0; row + 1 < free.row_first.size(); ++row)
+    for (std::size_t i = free.row_first[row]; i < free.row_first[row + 1]; ++i) {
+      const std::size_t base = free.row_base(row, inflated_.dims());
+      std::fill(component_.begin() + static_cast<std::ptrdiff_t>(base + free.runs[i].x0),
+                component_.begin() + static_cast<std::ptrdiff_t>(base + free.runs[i].x1), free.label[i]);
     }
-  };
-  // The outer component: every free voxel on the grid's faces touches the free outside.
-  for (std::size_t k = 0; k < component_.size(); ++k) {
-    const Index3 c = inflated_.unlinear(k);
-    const bool face = c.x() == 0 || c.y() == 0 || c.z() == 0 || c.x() == d.x() - 1 || c.y() == d.y() - 1 || c.z() == d.z() - 1;
-    if (face && component_[k] < 0 && !blocked(c)) flood(k, 0);
-  }
-  std::int32_t next = 1;
-  for (std::size_t k = 0; k < component_.size(); ++k)
-    if (component_[k] < 0 && !blocked(inflated_.unlinear(k))) flood(k, next++);
   have_components_.store(true, std::memory_order_release);
 }
 

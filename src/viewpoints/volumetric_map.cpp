@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <atomic>
 
-#include "fcplan/core/disjoint_sets.hpp"
+#include "fcplan/geometry/free_components.hpp"
 #include "fcplan/viewpoints/steps.hpp"
 
 namespace fcplan {
@@ -56,71 +56,21 @@ void mark_internal_space(const std::vector<Vec3>& points, const RayOwners& owner
   });
 }
 
-namespace {
-
-// A run of free voxels along x in one row (y, z) of the grid.
-struct FreeRun {
-  int x0, x1;  // [x0, x1)
-};
-
-}  // namespace
-
-// The free space as runs along x, joined by union-find where runs of face-adjacent rows (y - 1 or
-// z - 1) overlap: the components of the 6-connected free space at the cost of the runs, not of
-// the voxels (a flood over every voxel took 200 ms on Pipe's 3.6 million; the runs are ~1e5).
+// Free space that no free path connects to the grid's faces (geometry/free_components.hpp).
 std::size_t mark_enclosed_space(VoxelMap& map) {
-  const VoxelGrid& inflated = map.inflated;
   LargeVector<std::uint8_t>& internal = map.internal.data();
-  if (internal.size() != inflated.size()) return 0;  // no map (an empty cloud)
-  const Index3 d = inflated.dims();
-  const LargeVector<std::uint8_t>& blocked = inflated.data();
-  const std::size_t rows = static_cast<std::size_t>(d.y()) * static_cast<std::size_t>(d.z());
-  std::vector<FreeRun> runs;
-  std::vector<std::size_t> row_first(rows + 1, 0);
-  for (std::size_t row = 0; row < rows; ++row) {
-    row_first[row] = runs.size();
-    const std::size_t base = row * static_cast<std::size_t>(d.x());
-    int x = 0;
-    while (x < d.x()) {
-      while (x < d.x() && (blocked[base + x] != 0 || internal[base + x] != 0)) ++x;
-      if (x == d.x()) break;
-      const int x0 = x;
-      while (x < d.x() && blocked[base + x] == 0 && internal[base + x] == 0) ++x;
-      runs.push_back({x0, x});
-    }
-  }
-  row_first[rows] = runs.size();
-  DisjointSets sets(static_cast<int>(runs.size()));
-  // Joins the runs of `row` with the overlapping runs of `other` (both sorted by x).
-  const auto join_rows = [&](std::size_t row, std::size_t other) {
-    std::size_t i = row_first[row], j = row_first[other];
-    while (i < row_first[row + 1] && j < row_first[other + 1]) {
-      if (runs[i].x0 < runs[j].x1 && runs[j].x0 < runs[i].x1) sets.unite(static_cast<int>(i), static_cast<int>(j));
-      if (runs[i].x1 < runs[j].x1) ++i;
-      else ++j;
-    }
-  };
-  const auto dy = static_cast<std::size_t>(d.y());
-  for (std::size_t row = 0; row < rows; ++row) {
-    if (row % dy != 0) join_rows(row, row - 1);  // y - 1
-    if (row >= dy) join_rows(row, row - dy);     // z - 1
-  }
-  // Every free voxel on a face of the grid touches the free outside.
-  std::vector<char> outside(runs.size(), 0);
-  for (std::size_t row = 0; row < rows; ++row) {
-    const std::size_t y = row % dy, z = row / dy;
-    const bool face_row = y == 0 || z == 0 || y + 1 == dy || z + 1 == static_cast<std::size_t>(d.z());
-    for (std::size_t i = row_first[row]; i < row_first[row + 1]; ++i)
-      if (face_row || runs[i].x0 == 0 || runs[i].x1 == d.x()) outside[sets.find(static_cast<int>(i))] = 1;
-  }
+  if (internal.size() != map.inflated.size()) return 0;  // no map (an empty cloud)
+  const FreeComponents free = free_components(map.inflated, &map.internal);
+  const Index3 d = map.inflated.dims();
   std::size_t marked = 0;
-  for (std::size_t row = 0; row < rows; ++row)
-    for (std::size_t i = row_first[row]; i < row_first[row + 1]; ++i) {
-      if (outside[sets.find(static_cast<int>(i))]) continue;
-      const std::size_t base = row * static_cast<std::size_t>(d.x());
-      std::fill(internal.begin() + static_cast<std::ptrdiff_t>(base + runs[i].x0),
-                internal.begin() + static_cast<std::ptrdiff_t>(base + runs[i].x1), std::uint8_t{1});
-      marked += static_cast<std::size_t>(runs[i].x1 - runs[i].x0);
+  for (std::size_t row = 0; row + 1 < free.row_first.size(); ++row)
+    for (std::size_t i = free.row_first[row]; i < free.row_first[row + 1]; ++i) {
+      if (free.label[i] == 0) continue;
+      const std::size_t base = free.row_base(row, d);
+      const auto [x0, x1] = free.runs[i];
+      std::fill(internal.begin() + static_cast<std::ptrdiff_t>(base + x0),
+                internal.begin() + static_cast<std::ptrdiff_t>(base + x1), std::uint8_t{1});
+      marked += static_cast<std::size_t>(x1 - x0);
     }
   return marked;
 }
