@@ -75,6 +75,8 @@ std::vector<Vec3> sample_mesh(RawCloud& raw, const std::string& name, const Read
   return std::move(s.points);
 }
 
+constexpr double kFarthestCoordinateM = 1e8;
+
 // Per axis: recentre when values exceed 1e4 m (georeferenced), to the bounds' centre rounded to 100 m.
 Vec3 choose_offset(const Aabb& box) {
   Vec3 offset = Vec3::Zero();
@@ -102,15 +104,19 @@ CloudReadResult finish(RawCloud raw, const std::string& name, const ReadOptions&
   const std::size_t in_file = raw.points.size();
   for (Vec3& p : raw.points) p *= o.scale;
   std::vector<Vec3> points = raw.triangles.empty() ? std::move(raw.points) : sample_mesh(raw, name, o, r);
-  const auto keep = std::remove_if(points.begin(), points.end(), [](const Vec3& p) { return !p.allFinite(); });
+  // No survey frame puts a point 1e8 m (a quarter of the way to the Moon) from its origin; such
+  // values are corrupt data, and past them the recentring and the bounds' arithmetic overflow.
+  const auto valid = [](const Vec3& p) { return p.allFinite() && p.cwiseAbs().maxCoeff() <= kFarthestCoordinateM; };
+  const auto keep = std::remove_if(points.begin(), points.end(), [&](const Vec3& p) { return !valid(p); });
   r.dropped = static_cast<std::size_t>(points.end() - keep);
   points.erase(keep, points.end());
   if (r.dropped)
     r.warnings.push_back("dropped " + std::to_string(r.dropped) + " of " + std::to_string(in_file) +
-                         " points with NaN or infinite coordinates");
+                         " points with NaN, infinite or absurd coordinates (beyond 1e8 m)");
   if (points.empty())
     throw InputError(name + ": no valid points: all " + std::to_string(in_file) +
-                     " points have NaN or infinite coordinates (or overflow after --scale)");
+                     " points have NaN, infinite or absurd coordinates (beyond 1e8 m from the origin; "
+                     "check the file's units and --scale)");
   const Aabb box = bounds_of(points);
   unit_warnings(box, r);
   const Vec3 offset = o.offset_m ? *o.offset_m : choose_offset(box);

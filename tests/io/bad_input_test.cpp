@@ -282,5 +282,37 @@ TEST(Robustness, FuzzPlyFacesFarFromTheOrigin) {
   }
 }
 
+TEST(BadPcd, AllPointsAbsurdlyFar) {
+  EXPECT_ERROR("1e308 0 0\n1.7e308 0 0\n", "a.xyz", "a.xyz", "no valid points", "all 2 points", "beyond 1e8 m");
+}
+
+// Finite but absurd coordinates are dropped like NaN ones: recentring on them overflowed to
+// infinity (fuzz_pcd found it with doubles near 1e308; the CI run of 2026-12-15 failed on it).
+TEST(Robustness, AbsurdCoordinatesAreDroppedWithAWarning) {
+  const auto r = io::read_cloud_from_memory("1e308 0 0\n1.7e308 0 0\n1 2 3\n2 3 4\n", "a.xyz");
+  ASSERT_EQ(r.cloud.points.size(), 2u);
+  EXPECT_EQ(r.dropped, 2u);
+  for (const Vec3& p : r.cloud.points) EXPECT_TRUE(p.allFinite());
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings.back().find("dropped 2 of 4 points"), std::string::npos) << r.warnings.back();
+}
+
+TEST(Robustness, FuzzPcdDoublesNearTheLargestFinite) {
+  const std::string hex =
+      "23202e50434420370a4649454c44532078205f2079207a0a53495a4520382031203820380a5459504520462055204620460a"
+      "434f554e5420312034203120310a574944544820340a48454947485420310a56494557504f494e5420302030207020312030"
+      "203020300a504f494e545320340a444154412062696e6172790a0000000000faeffffffffffffa0000000000000000000000"
+      "000000000000000000ffffff00f03f0000000000000000000000400400000000000040f8ffffffffff07400000000062692c"
+      "0000000000d0000000000040040010400017ffff000000000040f8ffffffffff0740000008c0000000000000f03f";
+  std::string bytes;
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) bytes += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
+  try {
+    const auto r = io::read_cloud_from_memory(bytes, "crash.pcd");
+    ASSERT_FALSE(r.cloud.points.empty());
+    for (const Vec3& p : r.cloud.points) EXPECT_TRUE(p.allFinite());
+  } catch (const InputError&) {
+  }
+}
+
 }  // namespace
 }  // namespace fcplan

@@ -4,7 +4,7 @@
 //
 // What every reader guarantees
 // - Coordinates are parsed as double, multiplied by ReadOptions::scale, then checked: points with a
-//   NaN or infinite coordinate are dropped, counted in CloudReadResult::dropped and named in a warning.
+//   NaN, infinite or absurd (beyond 1e8 m) coordinates are dropped, counted in CloudReadResult::dropped and named in a warning.
 // - Local frame. When some coordinate axis holds values beyond 1e4 m in magnitude (a georeferenced
 //   cloud, for example UTM x ~ 500000, y ~ 4000000), that axis is recentred: cloud.offset_m holds the
 //   centre of the bounds rounded to 100 m on that axis (0 on the other axes) and the stored points are
@@ -41,7 +41,7 @@ struct ReadOptions {
 
 struct CloudReadResult {
   SurfaceCloud cloud;            // local frame; cloud.offset_m restores the input frame
-  std::size_t dropped = 0;       // NaN / infinite points removed
+  std::size_t dropped = 0;       // NaN / infinite / beyond-1e8-m points removed
   std::string format;            // "pcd", "ply", "text", "mesh"
   std::string encoding;          // "ascii", "binary", "binary_compressed", "binary_little_endian", ...
                                  // for "mesh": the importer's format ("obj", "stl", "dae", ...)
