@@ -24,8 +24,16 @@ cmake --build build-tsan -j "$jobs" --target fcplan_tests
 # planning (Planner, SafeSpace, the tour solver's determinism), trajectory, and the end-to-end
 # determinism of the command line (built with TSan too). The one-versus-all-threads tests alone
 # were 8 tests; these are 59 (Parallel.* checks that two threads really run), a few minutes under TSan here.
-# Debian's libtbb is not instrumented: TSan misses every loop's fork and join (docs/input.md).
+# Debian's libtbb is not instrumented, so TSan would miss every loop's fork and join and report
+# each hand-off as a race (docs/input.md): the run loads a libtbb.so.12 built from Debian's own
+# source of the same version with -fsanitize=thread instead (scripts/tsan_onetbb.sh).
+tsan_tbb=$(scripts/tsan_onetbb.sh build-tsan/onetbb)
+loaded=$(LD_LIBRARY_PATH="$PWD/$tsan_tbb" ldd build-tsan/tests/fcplan_tests | awk '/libtbb\.so/ {print $3}')
+[[ "$loaded" == "$PWD/$tsan_tbb/"* ]] ||
+  { echo "test-full: the TSan tests would load ${loaded:-no libtbb}, not the instrumented $tsan_tbb" >&2; exit 1; }
+echo "ThreadSanitizer run against the instrumented oneTBB: $loaded"
 tsan_filter='*Thread*:*Determin*:*Parallel*:Decomposition.*:Viewpoints.*:Occupancy.*:Coverage.*:Evaluate.*:Clearance.*:Planner.*:SafeSpace.*:OptimiseTrajectory.*'
+LD_LIBRARY_PATH="$PWD/$tsan_tbb${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
 TSAN_OPTIONS="suppressions=$PWD/scripts/tsan.supp halt_on_error=1 second_deadlock_stack=1" \
   build-tsan/tests/fcplan_tests --gtest_filter="$tsan_filter" --gtest_brief=1
 

@@ -79,7 +79,15 @@ void add_property(Element& e, const std::string_view* tok, std::size_t n, const 
 // Where x, y, z and the face list sit; checks what the readers rely on.
 void locate(Header& h, const std::string& name) {
   const Element* vertex = nullptr;
+  const Element* face = nullptr;
   for (const Element& e : h.elements) {
+    // The indices found here serve every element of that name: a second one would be read with
+    // the first's layout (out of bounds when it has fewer properties).
+    const Element*& seen = e.is_vertex() ? vertex : face;
+    if ((e.is_vertex() || e.is_face()) && seen)
+      fail_at_line(name, e.line, "a second \"" + e.name + "\" element (the first is on line " + std::to_string(seen->line) +
+                                     "); a PLY cloud or mesh has one vertex and at most one face element");
+    if (e.is_face()) face = &e;
     if (e.is_vertex()) {
       vertex = &e;
       h.vertices = e.count;

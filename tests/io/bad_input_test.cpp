@@ -154,6 +154,18 @@ TEST(BadPly, MissingCoordinate) {
 
 const std::string kAsciiHeader = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
 
+// fuzz_ply found the second one read with the first's property layout (a heap overflow under ASan).
+TEST(BadPly, SecondVertexElement) {
+  EXPECT_ERROR(kAsciiHeader + "element vertex 1\nproperty float x\nend_header\n0 0 0\n1 0 0\n0 1 0\n5\n", "a.ply",
+               "a.ply:7:", "a second \"vertex\" element (the first is on line 3)");
+}
+
+TEST(BadPly, SecondFaceElement) {
+  EXPECT_ERROR(kAsciiHeader + "element face 1\nproperty list uchar int vertex_indices\nelement face 1\n"
+               "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n",
+               "a.ply", "a.ply:9:", "a second \"face\" element (the first is on line 7)");
+}
+
 TEST(BadPly, AsciiEndsEarly) {
   EXPECT_ERROR(kAsciiHeader + "end_header\n0 0 0\n1 0 0\n", "a.ply", "a.ply:9:", "ends inside vertex 2 of 3");
 }
