@@ -10,6 +10,7 @@
 set -euo pipefail
 mode=${1:-replay-and-short}
 seconds=${2:-600}
+short=${2:-10}
 build=${3:-}
 cd "$(dirname "$0")/.."
 if [[ -z "$build" ]]; then
@@ -34,9 +35,12 @@ for bin in $build/fuzz/fuzz_*; do
     echo "fuzz: $name: replaying $(ls "$seeds" | wc -l) seed inputs"
     "$bin" -runs=0 "$seeds" >/dev/null 2>$build/$name.replay.log || { echo "fuzz: $name: a seed input crashes it:"; tail -30 $build/$name.replay.log; status=1; continue; }
   fi
-  t=$([[ "$mode" == long ]] && echo "$seconds" || echo 10)
-  echo "fuzz: $name: fuzzing for $t s"
-  if ! "$bin" -max_total_time="$t" -timeout=10 -rss_limit_mb=2048 -artifact_prefix=$build/crashes/"$name"- \
+  # The test command's short run uses a fixed seed, so that its mutations are the same on every
+  # machine and every run (a crash it finds is found again, and CI never fails by luck); the long
+  # run of make test-full draws a new seed each time, to explore.
+  if [[ "$mode" == long ]]; then t=$seconds; seed=0; else t=$short; seed=1; fi
+  echo "fuzz: $name: fuzzing for $t s (seed $([[ $seed == 0 ]] && echo random || echo $seed))"
+  if ! "$bin" -seed=$seed -max_total_time="$t" -timeout=10 -rss_limit_mb=2048 -artifact_prefix=$build/crashes/"$name"- \
        -print_final_stats=1 "$work" ${seeds:+$([[ -d $seeds ]] && echo "$seeds")} >$build/$name.log 2>&1; then
     echo "fuzz: $name: FOUND A CRASH (input in $build/crashes/):"; tail -40 $build/$name.log; status=1
   else

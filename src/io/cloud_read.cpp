@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 #include "cloud_parse.hpp"
@@ -67,7 +68,7 @@ std::vector<Vec3> sample_mesh(RawCloud& raw, const std::string& name, const Read
   r.mesh_triangles = mesh.triangles.size() - s.skipped_triangles;
   if (s.skipped_triangles)
     r.warnings.push_back(std::to_string(s.skipped_triangles) + " of " + std::to_string(mesh.triangles.size()) +
-                         " triangles skipped (zero area or a NaN/infinite vertex)");
+                         " triangles skipped (zero area, or a NaN, infinite or absurd vertex beyond 1e8 m)");
   if (s.points.empty())
     throw InputError(name + ": the mesh's surface (" + number(s.area_m2) + " m^2 in " + std::to_string(r.mesh_triangles) +
                      " usable triangles) gives no point at --mesh-spacing " + number(o.mesh_spacing_m) +
@@ -103,10 +104,15 @@ CloudReadResult finish(RawCloud raw, const std::string& name, const ReadOptions&
   r.warnings = std::move(raw.warnings);
   const std::size_t in_file = raw.points.size();
   for (Vec3& p : raw.points) p *= o.scale;
-  std::vector<Vec3> points = raw.triangles.empty() ? std::move(raw.points) : sample_mesh(raw, name, o, r);
   // No survey frame puts a point 1e8 m (a quarter of the way to the Moon) from its origin; such
   // values are corrupt data, and past them the recentring and the bounds' arithmetic overflow.
   const auto valid = [](const Vec3& p) { return p.allFinite() && p.cwiseAbs().maxCoeff() <= kFarthestCoordinateM; };
+  // A mesh vertex as far out makes its triangles unusable (counted with the other skipped ones):
+  // samples spread over 1e37 m fill the sampler's clamped cells (fuzz_ply found it, a timeout).
+  if (!raw.triangles.empty())
+    for (Vec3& p : raw.points)
+      if (!valid(p)) p = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::vector<Vec3> points = raw.triangles.empty() ? std::move(raw.points) : sample_mesh(raw, name, o, r);
   const auto keep = std::remove_if(points.begin(), points.end(), [&](const Vec3& p) { return !valid(p); });
   r.dropped = static_cast<std::size_t>(points.end() - keep);
   points.erase(keep, points.end());

@@ -326,5 +326,27 @@ TEST(Robustness, FuzzPcdDoublesNearTheLargestFinite) {
   }
 }
 
+// Regression: fuzz_ply found this mesh with vertices near 1e37 m, whose samples all fell into the
+// sampler's clamped cells: thinning became quadratic (a 13 s timeout). Such vertices now make
+// their triangles unusable, as NaN ones do.
+TEST(Robustness, FuzzPlyMeshVerticesAbsurdlyFar) {
+  const std::string hex =
+      "706c790a666f726d61742062696e6172795f6c6974746c655f656e6469616e20312e300a636f6d6d656e7420736565640a65"
+      "6c656d656e742076657274657820340a70726f706572747920666c6f617420780a70726f706572747920646f75626c652079"
+      "0a70726f7065727479207563686172207265640a70726f7065727479206c69737420756368617220696e7420746167730a70"
+      "726f706572747920666c6f6174207a0a656c656d656e74206661636520320a70726f7065727479206c697374207563686172"
+      "2075696e74207665727465785f696e64696365730a656e645f6865616465720a000000000000000000000000c80205000000"
+      "0600000000000000000080000006000000000000000000803efffffb0100000340c8020500000006000000000040400000c0"
+      "bf000000000000d03fc80205000000060005000000ffff0205000000060000000000823f0300000000010000000200000004"
+      "00000000010000000200000003000000";
+  std::string bytes;
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) bytes += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
+  try {
+    const auto r = io::read_cloud_from_memory(bytes, "timeout.ply");
+    for (const Vec3& p : r.cloud.points) EXPECT_TRUE(p.allFinite());
+  } catch (const InputError&) {
+  }
+}
+
 }  // namespace
 }  // namespace fcplan
