@@ -31,7 +31,7 @@ test-quick: build
 	FCPLAN_QUICK=1 scripts/run_tests.sh $(BUILD)
 
 # Before handing in a change to a reader or to parallel code: long fuzzing, ThreadSanitizer on the
-# parallel stages, and the 5-million-point case.
+# whole suite (against a oneTBB built with TSan), and the 5-million-point case.
 test-full: build
 	scripts/test_full.sh $(BUILD)
 

@@ -252,6 +252,19 @@ TEST(BadFile, MissingPathNamesIt) {
 namespace fcplan {
 namespace {
 
+// What the fuzz targets check of a found input (given as hex): it reads as some finite points, or
+// gives an InputError.
+void expect_points_or_error(const std::string& hex, const std::string& name) {
+  std::string bytes;
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) bytes += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
+  try {
+    const auto r = io::read_cloud_from_memory(bytes, name);
+    EXPECT_FALSE(r.cloud.points.empty());
+    for (const Vec3& p : r.cloud.points) EXPECT_TRUE(p.allFinite());
+  } catch (const InputError&) {
+  }
+}
+
 // Inputs shaped like what a fuzzer tries: huge counts that hold no data must stay cheap.
 TEST(Robustness, PlyElementWithoutPropertiesAndAHugeCount) {
   for (const char* format : {"ascii", "binary_little_endian"}) {
@@ -285,13 +298,7 @@ TEST(Robustness, FuzzPlyFacesFarFromTheOrigin) {
       "06000000003f800000400000000000c8000200000000050000000640400000bfc000003fd0000000000000c8020000000500"
       "0000064080000040000000c008000000f1ffffff0200000005000000063f8000000300000000000000010000000204000000"
       "00000000010000000200000003";
-  std::string bytes;
-  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) bytes += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
-  try {
-    const auto r = io::read_cloud_from_memory(bytes, "crash.ply");
-    for (const Vec3& p : r.cloud.points) EXPECT_TRUE(p.allFinite());
-  } catch (const InputError&) {
-  }
+  expect_points_or_error(hex, "crash.ply");
 }
 
 TEST(BadPcd, AllPointsAbsurdlyFar) {
@@ -316,14 +323,7 @@ TEST(Robustness, FuzzPcdDoublesNearTheLargestFinite) {
       "203020300a504f494e545320340a444154412062696e6172790a0000000000faeffffffffffffa0000000000000000000000"
       "000000000000000000ffffff00f03f0000000000000000000000400400000000000040f8ffffffffff07400000000062692c"
       "0000000000d0000000000040040010400017ffff000000000040f8ffffffffff0740000008c0000000000000f03f";
-  std::string bytes;
-  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) bytes += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
-  try {
-    const auto r = io::read_cloud_from_memory(bytes, "crash.pcd");
-    ASSERT_FALSE(r.cloud.points.empty());
-    for (const Vec3& p : r.cloud.points) EXPECT_TRUE(p.allFinite());
-  } catch (const InputError&) {
-  }
+  expect_points_or_error(hex, "crash.pcd");
 }
 
 // Regression: fuzz_ply found this mesh with vertices near 1e37 m, whose samples all fell into the
@@ -339,13 +339,7 @@ TEST(Robustness, FuzzPlyMeshVerticesAbsurdlyFar) {
       "0600000000000000000080000006000000000000000000803efffffb0100000340c8020500000006000000000040400000c0"
       "bf000000000000d03fc80205000000060005000000ffff0205000000060000000000823f0300000000010000000200000004"
       "00000000010000000200000003000000";
-  std::string bytes;
-  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) bytes += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
-  try {
-    const auto r = io::read_cloud_from_memory(bytes, "timeout.ply");
-    for (const Vec3& p : r.cloud.points) EXPECT_TRUE(p.allFinite());
-  } catch (const InputError&) {
-  }
+  expect_points_or_error(hex, "timeout.ply");
 }
 
 }  // namespace
