@@ -122,9 +122,11 @@ std::string node_text(const YAML::Node& node) {
   return "?";
 }
 
-std::string unknown_key_message(const std::string& key, const std::string& origin) {
+// `suggest`: look for the closest valid key (a config names the first few unknown keys' nearest
+// valid ones; past those, a file of garbage would cost an edit distance per key and key).
+std::string unknown_key_message(const std::string& key, const std::string& origin, bool suggest = true) {
   std::string msg = origin + ": unknown key \"" + key + "\"";
-  const std::string near = closest_key(key);
+  const std::string near = suggest ? closest_key(key) : "";
   if (!near.empty()) msg += "; did you mean \"" + near + "\"?";
   return msg;
 }
@@ -153,6 +155,10 @@ std::vector<std::string> config_keys() {
 }
 
 std::string closest_key(const std::string& key) {
+  // No key is near one this long (the longest has 31 characters), and the edit distances to every
+  // key cost O(length) each: fuzz_config spent most of its time here.
+  constexpr std::size_t kLongestWorthComparing = 48;
+  if (key.size() > kLongestWorthComparing) return "";
   std::string best;
   std::size_t best_d = std::string::npos;
   for (const auto& k : config_keys()) {
@@ -196,6 +202,7 @@ void apply_config_text(PlannerConfig& config, const std::string& text, const std
   if (!root || root.IsNull()) return;
   if (!root.IsMap()) throw InputError(origin + ": expected a mapping of sections (camera:, scene:, ...)");
   std::vector<std::string> problems;
+  constexpr std::size_t kSuggestFor = 3;  // problems, beyond which unknown keys get no suggestion
   for (const auto& item : root) {
     const std::string section = item.first.IsScalar() ? item.first.Scalar() : "?";
     if (section == "seed") {
@@ -220,10 +227,10 @@ void apply_config_text(PlannerConfig& config, const std::string& text, const std
           assign(field, node_text(kv.second), section + "." + key, origin, problems);
           if (set_keys) set_keys->insert(section + "." + key);
         });
-        if (!known) problems.push_back(unknown_key_message(section + "." + key, origin));
+        if (!known) problems.push_back(unknown_key_message(section + "." + key, origin, problems.size() < kSuggestFor));
       }
     });
-    if (!found) problems.push_back(unknown_key_message(section, origin));
+    if (!found) problems.push_back(unknown_key_message(section, origin, problems.size() < kSuggestFor));
   }
   if (!problems.empty()) throw ConfigError(std::move(problems));
 }

@@ -52,6 +52,26 @@ TEST(ConfigFile, UnknownKeySuggestsClosest) {
   EXPECT_EQ(io::closest_key("max_range"), "camera.max_range_m");
 }
 
+// Every unknown key is named; the first three get a suggestion, and a key too long to be near any
+// gets none (fuzz_config: a file of garbage keys cost an edit distance per key and valid key).
+TEST(ConfigFile, ManyUnknownKeysAreAllNamed) {
+  PlannerConfig c;
+  std::string text = "camera:\n";
+  for (int i = 0; i < 6; ++i) text += "  hfov_dg" + std::to_string(i) + ": 60\n";
+  text += "  " + std::string(60, 'h') + ": 1\n";
+  try {
+    io::apply_config_text(c, text, "my.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.problems().size(), 7u);
+    for (std::size_t i = 0; i < 7; ++i) {
+      EXPECT_NE(e.problems()[i].find("unknown key \"camera."), std::string::npos) << e.problems()[i];
+      EXPECT_EQ(e.problems()[i].find("did you mean") != std::string::npos, i < 3) << e.problems()[i];
+    }
+  }
+  EXPECT_EQ(io::closest_key("camera." + std::string(60, 'h')), "");
+}
+
 TEST(ConfigFile, BadValueAndBadYamlAreNamed) {
   PlannerConfig c;
   try {
