@@ -9,7 +9,6 @@
 
 namespace fcplan {
 
-
 namespace {
 
 VoxelGrid coarse_lattice(const VoxelGrid& fine, const VoxelGrid* also) {
@@ -23,6 +22,18 @@ VoxelGrid coarse_lattice(const VoxelGrid& fine, const VoxelGrid* also) {
         if (fine.data()[row + x] != 0 || (also && also->data()[row + x] != 0)) coarse.set({x / 2, y / 2, z / 2}, 1);
     }
   return coarse;
+}
+
+// Per cell of `grid`: its free component's label (0 the outer one), -1 where blocked.
+void label_free_cells(const VoxelGrid& grid, const VoxelGrid* also, LargeVector<std::int32_t>& out) {
+  const FreeComponents free = free_components(grid, also);
+  out.assign(grid.size(), -1);
+  for (std::size_t row = 0; row + 1 < free.row_first.size(); ++row)
+    for (std::size_t i = free.row_first[row]; i < free.row_first[row + 1]; ++i) {
+      const std::size_t base = free.row_base(row, grid.dims());
+      std::fill(out.begin() + static_cast<std::ptrdiff_t>(base + free.runs[i].x0),
+                out.begin() + static_cast<std::ptrdiff_t>(base + free.runs[i].x1), free.label[i]);
+    }
 }
 
 }  // namespace
@@ -162,9 +173,17 @@ std::optional<std::vector<Vec3>> SafeSpace::astar(const Vec3& a, const Vec3& b) 
   // centres are left out: a and b themselves take their place.
   if (coarse_.size() > 0) {
     const Index3 cs = coarse_.index_of(a), cg = coarse_.index_of(b);
-    if (cs != cg) {
+    // Ends in different coarse components: the coarse search would exhaust one of them (over a
+    // hundred ms on MBS for a viewpoint in a pocket only the map's lattice reaches, on every pair).
+    // They are labelled on the first coarse search that fails.
+    if (cs != cg && !(have_coarse_components_.load(std::memory_order_acquire) && coarse_separated(cs, cg))) {
       std::vector<Vec3> path;
       for (const Index3& c : lattice_path(coarse_, nullptr, cs, cg, 3)) path.push_back(coarse_.centre_of(c));
+      if (path.empty())
+        std::call_once(coarse_labelled_, [this] {
+          label_free_cells(coarse_, nullptr, coarse_component_);
+          have_coarse_components_.store(true, std::memory_order_release);
+        });
       if (!path.empty() && polyline_free(a, path, b)) return std::vector<Vec3>(path.begin() + 1, path.end() - 1);
       if (!path.empty()) {
         std::optional<std::vector<Vec3>> mended = mend(a, path, b);
@@ -187,15 +206,30 @@ std::optional<std::vector<Vec3>> SafeSpace::astar(const Vec3& a, const Vec3& b) 
 }
 
 void SafeSpace::label_components() const {
-  const FreeComponents free = free_components(inflated_, internal_);
-  component_.assign(inflated_.size(), -1);
-  for (std::size_t row = 0; row + 1 < free.row_first.size(); ++row)
-    for (std::size_t i = free.row_first[row]; i < free.row_first[row + 1]; ++i) {
-      const std::size_t base = free.row_base(row, inflated_.dims());
-      std::fill(component_.begin() + static_cast<std::ptrdiff_t>(base + free.runs[i].x0),
-                component_.begin() + static_cast<std::ptrdiff_t>(base + free.runs[i].x1), free.label[i]);
-    }
+  label_free_cells(inflated_, internal_, component_);
   have_components_.store(true, std::memory_order_release);
+}
+
+// A path leaves a blocked end s (the search enters the ends anyway) by a face move, or by a
+// diagonal one whose swept cells, s's face neighbours among them, are free: it reaches the
+// components of s's free face neighbours only (outside the grid is the outer component, 0).
+bool SafeSpace::coarse_separated(const Index3& s, const Index3& g) const {
+  if ((s - g).cwiseAbs().maxCoeff() <= 1) return false;
+  const auto reachable = [&](const Index3& c, std::vector<std::int32_t>& labels) {
+    const auto label = [&](const Index3& i) { return coarse_.inside(i) ? coarse_component_[coarse_.linear(i)] : 0; };
+    if (label(c) >= 0) return labels.push_back(label(c));
+    for (int k = 0; k < 3; ++k)
+      for (const int step : {-1, 1}) {
+        const std::int32_t l = label(c + step * Index3::Unit(k));
+        if (l >= 0 && std::find(labels.begin(), labels.end(), l) == labels.end()) labels.push_back(l);
+      }
+  };
+  std::vector<std::int32_t> ls, lg;
+  reachable(s, ls);
+  reachable(g, lg);
+  for (std::int32_t l : ls)
+    if (std::find(lg.begin(), lg.end(), l) != lg.end()) return false;
+  return true;
 }
 
 // Ends in blocked voxels are entered by the search anyway: their component is unknown.

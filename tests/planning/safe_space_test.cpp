@@ -69,6 +69,23 @@ TEST(SafeSpace, InternalVoxelsAreBlockedAndEnclosedGoalsUnreachable) {
   EXPECT_TRUE(sealed.leg(Vec3(5.5, 0, 8), Vec3(-5.5, 0, 8)).reachable);
 }
 
+// A 12 x 10 x 6 m world at 0.4 m of random slabs and posts, some touching, leaving slots and pockets.
+VoxelMap box_world(std::mt19937_64& rng, int boxes = 25) {
+  VoxelMap map;
+  const Aabb box{Vec3::Zero(), Vec3(12, 10, 6)};
+  map.inflated = VoxelGrid(box, 0.4, 0.0);
+  map.internal = VoxelGrid(box, 0.4, 0.0);
+  const Index3 d = map.inflated.dims();
+  for (int k = 0; k < boxes; ++k) {
+    const Index3 lo(static_cast<int>(rng() % d.x()), static_cast<int>(rng() % d.y()), static_cast<int>(rng() % d.z()));
+    const Index3 size(1 + static_cast<int>(rng() % 8), 1 + static_cast<int>(rng() % 8), 1 + static_cast<int>(rng() % 6));
+    for (int z = lo.z(); z < std::min(d.z(), lo.z() + size.z()); ++z)
+      for (int y = lo.y(); y < std::min(d.y(), lo.y() + size.y()); ++y)
+        for (int x = lo.x(); x < std::min(d.x(), lo.x() + size.x()); ++x) map.inflated.set({x, y, z}, 1);
+  }
+  return map;
+}
+
 // Random worlds of blocked boxes, ends at free voxel centres: every leg is free segment by segment
 // (whether the coarse lattice's path was kept as it is, mended hop by hop on the map's lattice, or
 // replaced by a search on the map's), and reachable exactly when the ends share a free component.
@@ -77,18 +94,7 @@ TEST(SafeSpace, LegsInRandomBoxWorldsAreFreeAndFoundWhenConnected) {
   const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
   int legs = 0, detours = 0;
   for (int world = 0; world < 6; ++world) {
-    VoxelMap map;
-    const Aabb box{Vec3::Zero(), Vec3(12, 10, 6)};
-    map.inflated = VoxelGrid(box, 0.4, 0.0);
-    map.internal = VoxelGrid(box, 0.4, 0.0);
-    const Index3 d = map.inflated.dims();
-    for (int k = 0; k < 25; ++k) {  // slabs and posts, some touching, leaving slots and pockets
-      const Index3 lo(static_cast<int>(rng() % d.x()), static_cast<int>(rng() % d.y()), static_cast<int>(rng() % d.z()));
-      const Index3 size(1 + static_cast<int>(rng() % 8), 1 + static_cast<int>(rng() % 8), 1 + static_cast<int>(rng() % 6));
-      for (int z = lo.z(); z < std::min(d.z(), lo.z() + size.z()); ++z)
-        for (int y = lo.y(); y < std::min(d.y(), lo.y() + size.y()); ++y)
-          for (int x = lo.x(); x < std::min(d.x(), lo.x() + size.x()); ++x) map.inflated.set({x, y, z}, 1);
-    }
+    const VoxelMap map = box_world(rng);
     // The oracle: free components, 6-connected, the outside of the grid one of them.
     const auto oracle = test::free_components(map.inflated, [&](const Index3& c) { return map.inflated.get(c) == 0; });
     const auto component = [&](const Vec3& p) {
@@ -123,6 +129,40 @@ TEST(SafeSpace, LegsInRandomBoxWorldsAreFreeAndFoundWhenConnected) {
     }
   }
   EXPECT_GT(detours, legs / 4) << "too few blocked pairs: the worlds test nothing";
+}
+
+// Skipping the coarse search between ends in different coarse components never changes a leg: each
+// pair's leg from a space that has labelled them (after its first failed coarse search) equals the
+// leg from a fresh space, which still runs every coarse search.
+TEST(SafeSpace, CoarseComponentsNeverChangeALeg) {
+  std::mt19937_64 rng(23);
+  int labelled_worlds = 0, compared = 0;
+  for (int world = 0; world < 8; ++world) {
+    const VoxelMap map = box_world(rng, 45);  // denser than above: more pockets the coarse lattice closes
+    const SafeSpace warm(map);
+    std::vector<std::pair<Vec3, Vec3>> pairs;
+    for (int pair = 0; pair < 60; ++pair) {
+      Vec3 end[2];
+      for (Vec3& e : end)
+        do e = map.inflated.centre_of(map.inflated.index_of(Vec3(rng() % 120 / 10.0, rng() % 100 / 10.0, rng() % 60 / 10.0)));
+        while (warm.blocked(e));
+      pairs.emplace_back(end[0], end[1]);
+      warm.detour(end[0], end[1]);
+    }
+    if (!warm.coarse_components_labelled()) continue;
+    ++labelled_worlds;
+    for (const auto& [a, b] : pairs) {
+      const SafeSpace fresh(map);
+      const Leg x = warm.detour(a, b), y = fresh.detour(a, b);
+      ASSERT_EQ(x.reachable, y.reachable);
+      ASSERT_EQ(x.via.size(), y.via.size());
+      for (std::size_t i = 0; i < x.via.size(); ++i) EXPECT_EQ(x.via[i], y.via[i]);
+      EXPECT_EQ(x.length_m, y.length_m);
+      ++compared;
+    }
+  }
+  EXPECT_GE(labelled_worlds, 3) << "too few worlds where a coarse search fails: the test tests nothing";
+  EXPECT_GT(compared, 0);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // Collision-free legs between two positions (paper VI, "the path length searched by A*"): the
 // straight segment when every voxel it crosses is free, else an A* search on the map's lattice
 // (26-connected, no corner cutting), first on a lattice twice as coarse (kept when every segment of
-// its path is free on the map), shortened by pulling the string between visible points.
+// its path is free on the map; skipped when the ends lie in different free components of it),
+// shortened by pulling the string between visible points.
 // A voxel is blocked when the map's inflated or internal grid marks it; the inflated grid keeps a
 // drone centred in a free voxel at least the drone radius from every cloud point, and a segment
 // through free voxels only keeps it too (up to the traversal's rounding at voxel corners).
@@ -46,6 +47,9 @@ class SafeSpace {
   // in growing windows around the two ends, then in the whole domain (the grid and the ends), and
   // returns the shortest path of the first box that has one.
   Leg detour(const Vec3& a, const Vec3& b) const;
+  // Whether a coarse search has failed and labelled the coarse lattice's free components: from
+  // then on, pairs whose ends lie in different ones skip the coarse search (it could only fail).
+  bool coarse_components_labelled() const { return have_coarse_components_.load(std::memory_order_acquire); }
 
  private:
   // The points strictly between a and b of a lattice path from a's voxel to b's voxel, such that
@@ -68,6 +72,8 @@ class SafeSpace {
   // components fail at once instead of searching the whole domain again.
   void label_components() const;
   bool separated(const Index3& s, const Index3& g) const;
+  // Whether no coarse path can join cells s and g: their (free neighbours') coarse components differ.
+  bool coarse_separated(const Index3& s, const Index3& g) const;
 
   const VoxelGrid& inflated_;
   VoxelGrid resampled_;                 // the internal grid on the inflated grid's lattice, if needed
@@ -75,6 +81,9 @@ class SafeSpace {
   // an eighth of the cells; a path found on it crosses free map voxels only (checked, else the
   // search runs on the map's lattice).
   VoxelGrid coarse_;
+  mutable std::once_flag coarse_labelled_;
+  mutable std::atomic<bool> have_coarse_components_{false};
+  mutable LargeVector<std::int32_t> coarse_component_;  // per coarse cell; -1 blocked; 0 the outer component
   const VoxelGrid* internal_ = nullptr;  // null when the map has no internal voxels
   mutable std::once_flag labelled_;
   mutable std::atomic<bool> have_components_{false};
