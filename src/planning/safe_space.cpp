@@ -36,6 +36,30 @@ void label_free_cells(const VoxelGrid& grid, const VoxelGrid* also, LargeVector<
     }
 }
 
+// Whether no lattice path (lattice_astar's moves) joins cells s and g, given the free components'
+// labels (label_free_cells). A path leaves a blocked end (the search enters the ends anyway) by a
+// face move, or by a diagonal one whose swept cells, the end's face neighbours among them, are
+// free: it reaches the components of its free face neighbours only. Outside the grid is the outer
+// component, 0.
+bool ends_separated(const VoxelGrid& lattice, const LargeVector<std::int32_t>& labels, const Index3& s, const Index3& g) {
+  if ((s - g).cwiseAbs().maxCoeff() <= 1) return false;
+  const auto label = [&](const Index3& i) { return lattice.inside(i) ? labels[lattice.linear(i)] : 0; };
+  const auto reachable = [&](const Index3& c, std::vector<std::int32_t>& out) {
+    if (label(c) >= 0) return out.push_back(label(c));
+    for (int k = 0; k < 3; ++k)
+      for (const int step : {-1, 1}) {
+        const std::int32_t l = label(c + step * Index3::Unit(k));
+        if (l >= 0 && std::find(out.begin(), out.end(), l) == out.end()) out.push_back(l);
+      }
+  };
+  std::vector<std::int32_t> ls, lg;
+  reachable(s, ls);
+  reachable(g, lg);
+  for (std::int32_t l : ls)
+    if (std::find(lg.begin(), lg.end(), l) != lg.end()) return false;
+  return true;
+}
+
 }  // namespace
 
 SafeSpace::SafeSpace(const VoxelMap& map) : inflated_(map.inflated) {
@@ -210,36 +234,10 @@ void SafeSpace::label_components() const {
   have_components_.store(true, std::memory_order_release);
 }
 
-// A path leaves a blocked end s (the search enters the ends anyway) by a face move, or by a
-// diagonal one whose swept cells, s's face neighbours among them, are free: it reaches the
-// components of s's free face neighbours only (outside the grid is the outer component, 0).
-bool SafeSpace::coarse_separated(const Index3& s, const Index3& g) const {
-  if ((s - g).cwiseAbs().maxCoeff() <= 1) return false;
-  const auto reachable = [&](const Index3& c, std::vector<std::int32_t>& labels) {
-    const auto label = [&](const Index3& i) { return coarse_.inside(i) ? coarse_component_[coarse_.linear(i)] : 0; };
-    if (label(c) >= 0) return labels.push_back(label(c));
-    for (int k = 0; k < 3; ++k)
-      for (const int step : {-1, 1}) {
-        const std::int32_t l = label(c + step * Index3::Unit(k));
-        if (l >= 0 && std::find(labels.begin(), labels.end(), l) == labels.end()) labels.push_back(l);
-      }
-  };
-  std::vector<std::int32_t> ls, lg;
-  reachable(s, ls);
-  reachable(g, lg);
-  for (std::int32_t l : ls)
-    if (std::find(lg.begin(), lg.end(), l) != lg.end()) return false;
-  return true;
-}
+bool SafeSpace::separated(const Index3& s, const Index3& g) const { return ends_separated(inflated_, component_, s, g); }
 
-// Ends in blocked voxels are entered by the search anyway: their component is unknown.
-bool SafeSpace::separated(const Index3& s, const Index3& g) const {
-  const auto label = [&](const Index3& i) -> std::int32_t {
-    if (!inflated_.inside(i)) return 0;
-    return blocked(i) ? -1 : component_[inflated_.linear(i)];
-  };
-  const std::int32_t ls = label(s), lg = label(g);
-  return ls >= 0 && lg >= 0 && ls != lg;
+bool SafeSpace::coarse_separated(const Index3& s, const Index3& g) const {
+  return ends_separated(coarse_, coarse_component_, s, g);
 }
 
 }  // namespace fcplan

@@ -71,8 +71,9 @@ class SafeSpace {
   // They are labelled on the first search that fails, so that later pairs with ends in different
   // components fail at once instead of searching the whole domain again.
   void label_components() const;
+  // Whether no path can join cells s and g on the map's (coarse) lattice: their components, or
+  // those of a blocked end's free face neighbours, differ.
   bool separated(const Index3& s, const Index3& g) const;
-  // Whether no coarse path can join cells s and g: their (free neighbours') coarse components differ.
   bool coarse_separated(const Index3& s, const Index3& g) const;
 
   const VoxelGrid& inflated_;
