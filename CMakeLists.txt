@@ -51,6 +51,10 @@ find_path(LBFGS_INCLUDE_DIR NAMES lbfgs.h REQUIRED)
 target_link_libraries(fcplan PUBLIC Eigen3::Eigen TBB::tbb PRIVATE nanoflann::nanoflann ${LBFGS_LIBRARY})
 target_include_directories(fcplan PRIVATE ${LBFGS_INCLUDE_DIR})
 target_compile_options(fcplan PRIVATE ${FCPLAN_WARNINGS})
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # `#pragma omp simd` only (no OpenMP runtime): lets a few exact integer-valued sums vectorise.
+  target_compile_options(fcplan PRIVATE -fopenmp-simd)
+endif()
 target_compile_definitions(fcplan PUBLIC FCPLAN_VERSION="${PROJECT_VERSION}")
 # The pipeline runs the stages that exist and names the ones that do not (issue 2): a stage exists
 # once its entry point's source file does.

@@ -3,5 +3,5 @@ file(GLOB FCPLAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 if(FCPLAN_BENCH_SOURCES)
   add_executable(fcplan_micro ${FCPLAN_BENCH_SOURCES})
   target_link_libraries(fcplan_micro PRIVATE fcplan fcplan_io benchmark::benchmark benchmark::benchmark_main)
-  target_compile_definitions(fcplan_micro PRIVATE FCPLAN_SHARED_DIR="${FCPLAN_SHARED_DIR}")
+  target_compile_definitions(fcplan_micro PRIVATE FCPLAN_SHARED_DIR="${FCPLAN_SHARED_DIR}" FCPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -11,6 +11,8 @@ LazyCover::LazyCover(const VisibilityModel& visibility, double tolerance, int ba
     : visibility_(visibility), units_(visibility.units()), tolerance_(std::clamp(tolerance, 0.0, 0.5)),
       batch_(std::max(1, batch)) {
   covered_.assign(units_.size(), 0);
+  uncovered_weight_.resize(units_.size());
+  for (std::size_t u = 0; u < units_.size(); ++u) uncovered_weight_[u] = units_.weight(u);
   credit_before_.push_back(0);
 }
 
@@ -34,13 +36,11 @@ std::uint64_t LazyCover::refreshed_bound(int i) const {
   for (std::size_t p = stamp_[i]; p < picks_.size(); ++p)
     if (overlaps(credit_box_[p])) to_test += credited_[p].size();
   constexpr std::size_t kRecountAbove = 1000;
-  if (to_test > kRecountAbove) return visibility_.frustum_weight(c.pose, covered_);
+  if (to_test > kRecountAbove) return visibility_.frustum_weight(c.pose, uncovered_weight_);
+  const FrustumTest test(visibility_.camera(), f, c.pose.position);
   std::uint64_t bound = key_[i];
-  for (std::size_t p = stamp_[i]; p < picks_.size(); ++p) {
-    if (!overlaps(credit_box_[p])) continue;
-    for (std::uint32_t u : credited_[p])
-      if (visibility_.in_view(f, c.pose.position, u)) bound -= units_.weight(u);
-  }
+  for (std::size_t p = stamp_[i]; p < picks_.size(); ++p)
+    if (overlaps(credit_box_[p])) bound -= credit_points_.weight_in_view(test, credit_before_[p], credit_before_[p + 1]);
   return bound;
 }
 
@@ -59,7 +59,7 @@ void LazyCover::add(const std::vector<Pose>& poses, const std::vector<int>& subs
   picked_.resize(pool_.size(), 0);
   std::vector<std::uint64_t> bound(poses.size());
   tbb::parallel_for(std::size_t{0}, poses.size(),
-                    [&](std::size_t k) { bound[k] = visibility_.frustum_weight(poses[k], covered_); });
+                    [&](std::size_t k) { bound[k] = visibility_.frustum_weight(poses[k], uncovered_weight_); });
   for (std::size_t k = 0; k < poses.size(); ++k) push(static_cast<int>(first + k), bound[k]);
 }
 
@@ -69,6 +69,7 @@ void LazyCover::pick(int i) {
   for (std::uint32_t u : pool_[i].seen)
     if (!covered_[u]) {
       covered_[u] = 1;
+      uncovered_weight_[u] = 0;
       covered_points_ += units_.weight(u);
       credit.push_back(u);
     }
@@ -77,7 +78,8 @@ void LazyCover::pick(int i) {
   Aabb box{Vec3::Constant(std::numeric_limits<double>::infinity()), Vec3::Constant(-std::numeric_limits<double>::infinity())};
   for (std::uint32_t u : credit) {
     gains_.back() += units_.weight(u);
-    const Vec3& p = visibility_.points()[units_.rep(u)];
+    const Vec3& p = visibility_.rep_point(u);
+    credit_points_.push_back(p, units_.weight(u));
     box.min = box.min.cwiseMin(p);
     box.max = box.max.cwiseMax(p);
   }

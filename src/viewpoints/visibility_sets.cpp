@@ -30,6 +30,61 @@ double box_distance_sq(const Vec3& p, const Vec3& lo, const Vec3& hi) {
 
 }  // namespace
 
+FrustumTest::FrustumTest(const Camera& camera, const CameraFrame& frame, const Vec3& eye)
+    : tan_h(camera.tan_half_hfov()), tan_v(camera.tan_half_vfov()), range_sq(camera.max_range() * camera.max_range()) {
+  for (int k = 0; k < 3; ++k) {
+    e[k] = eye[k];
+    f[k] = frame.forward[k];
+    l[k] = frame.left[k];
+    u[k] = frame.up[k];
+  }
+}
+
+namespace {
+
+// Branch-free, so that it vectorises; the weights are whole numbers, so the sum is exact in any
+// order (below 2^53). On x86-64 an AVX2 copy is chosen at load time where the CPU has it (twice as
+// fast here); it computes the same IEEE products and sums (AVX2 implies no fused multiply-add).
+// A free function: clang takes target_clones only on a function's first declaration.
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+std::uint64_t weight_in_frustum(const FrustumTest& t, const double* x, const double* y, const double* z,
+                                const double* w, std::size_t n) {
+  const double e0 = t.e[0], e1 = t.e[1], e2 = t.e[2], f0 = t.f[0], f1 = t.f[1], f2 = t.f[2];
+  const double l0 = t.l[0], l1 = t.l[1], l2 = t.l[2], u0 = t.u[0], u1 = t.u[1], u2 = t.u[2];
+  const double th = t.tan_h, tv = t.tan_v, r2 = t.range_sq;
+  double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = x[i] - e0, dy = y[i] - e1, dz = z[i] - e2;
+    const double depth = dx * f0 + dy * f1 + dz * f2;
+    const double dist_sq = dx * dx + dy * dy + dz * dz;
+    const double side = dx * l0 + dy * l1 + dz * l2;
+    const double height = dx * u0 + dy * u1 + dz * u2;
+    double v = w[i];
+    v = depth > 0.0 ? v : 0.0;
+    v = dist_sq <= r2 ? v : 0.0;
+    v = std::fabs(side) <= th * depth ? v : 0.0;
+    v = std::fabs(height) <= tv * depth ? v : 0.0;
+    sum += v;
+  }
+  return static_cast<std::uint64_t>(sum);
+}
+
+}  // namespace
+
+std::uint64_t FrustumTest::weight_in_view(const double* x, const double* y, const double* z, const double* w,
+                                          std::size_t n) const {
+  return weight_in_frustum(*this, x, y, z, w, n);
+}
+
+VisibilityModel::VisibilityModel(const std::vector<Vec3>& points, const SurfaceUnits& units,
+                                 const SparseOccupancy& occlusion, const Camera& camera)
+    : points_(points), units_(units), occlusion_(occlusion), camera_(camera) {
+  for (std::size_t u = 0; u < units_.size(); ++u) reps_.push_back(points_[units_.rep(u)], 0);
+}
+
 bool VisibilityModel::sees_point(const CameraFrame& frame, const Vec3& eye, std::uint32_t i) const {
   return sees_bidirectional(camera_, frame, eye, occlusion_, points_[i]);
 }
@@ -52,8 +107,7 @@ Aabb VisibilityModel::frustum_box(const CameraFrame& f, const Vec3& eye) const {
 }
 
 template <class Visit>
-void VisibilityModel::for_units_in_frustum(const CameraFrame& f, const Vec3& eye, const std::vector<char>* skip,
-                                           Visit&& visit) const {
+void VisibilityModel::for_cells_in_frustum(const CameraFrame& f, const Vec3& eye, Visit&& visit) const {
   const double range = camera_.max_range();
   const Aabb box = frustum_box(f, eye);
   Index3 clo, chi;
@@ -69,9 +123,17 @@ void VisibilityModel::for_units_in_frustum(const CameraFrame& f, const Vec3& eye
         if (first == last) continue;
         const Vec3 bmin = units_.cell_min(c), bmax = bmin + Vec3::Constant(cs);
         if (box_distance_sq(eye, bmin, bmax) > range * range || !planes.may_touch(eye, bmin, bmax)) continue;
-        for (std::uint32_t u = first; u < last; ++u)
-          if ((!skip || !(*skip)[u]) && camera_.in_frustum(f, eye, points_[units_.rep(u)])) visit(u);
+        visit(first, last);
       }
+}
+
+template <class Visit>
+void VisibilityModel::for_units_in_frustum(const CameraFrame& f, const Vec3& eye, const std::vector<char>* skip,
+                                           Visit&& visit) const {
+  for_cells_in_frustum(f, eye, [&](std::uint32_t first, std::uint32_t last) {
+    for (std::uint32_t u = first; u < last; ++u)
+      if ((!skip || !(*skip)[u]) && camera_.in_frustum(f, eye, points_[units_.rep(u)])) visit(u);
+  });
 }
 
 UnitSet VisibilityModel::visible_units(const Pose& pose, const std::vector<char>* skip) const {
@@ -83,11 +145,15 @@ UnitSet VisibilityModel::visible_units(const Pose& pose, const std::vector<char>
   return seen;
 }
 
-std::uint64_t VisibilityModel::frustum_weight(const Pose& pose, const std::vector<char>& skip) const {
-  std::uint64_t w = 0;
-  for_units_in_frustum(CameraFrame::of(pose.pitch_rad, pose.yaw_rad), pose.position, &skip,
-                       [&](std::uint32_t u) { w += units_.weight(u); });
-  return w;
+std::uint64_t VisibilityModel::frustum_weight(const Pose& pose, const std::vector<double>& weights) const {
+  const CameraFrame f = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
+  const FrustumTest test(camera_, f, pose.position);
+  std::uint64_t sum = 0;
+  for_cells_in_frustum(f, pose.position, [&](std::uint32_t first, std::uint32_t last) {
+    sum += test.weight_in_view(reps_.x.data() + first, reps_.y.data() + first, reps_.z.data() + first,
+                               weights.data() + first, last - first);
+  });
+  return sum;
 }
 
 std::vector<UnitSet> VisibilityModel::visible_units(const std::vector<Pose>& poses) const {

@@ -75,6 +75,8 @@ class LazyCover {
   std::vector<std::size_t> credit_before_;    // per pick + 1: units credited before it
   std::vector<std::uint64_t> gains_;
   std::vector<char> covered_;
+  std::vector<double> uncovered_weight_;  // per unit: its points, 0 once covered
+  WeightedPoints credit_points_;                  // the credited units of every pick, pick by pick
   std::uint64_t covered_points_ = 0;
   int evaluations_ = 0, refreshes_ = 0;
 };

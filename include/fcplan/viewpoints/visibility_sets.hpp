@@ -16,11 +16,36 @@ namespace fcplan {
 
 using UnitSet = std::vector<std::uint32_t>;  // ascending unit ids
 
+// Camera::in_frustum for one pose, term for term (the same products summed in the same order, so
+// the same answers), applied to points held as coordinate arrays: a loop the compiler vectorises.
+struct FrustumTest {
+  double e[3], f[3], l[3], u[3];  // eye; forward, left and up axes
+  double tan_h, tan_v, range_sq;
+  FrustumTest(const Camera& camera, const CameraFrame& frame, const Vec3& eye);
+  // The sum of w[i] over the points (x[i], y[i], z[i]), i < n, in view.
+  std::uint64_t weight_in_view(const double* x, const double* y, const double* z, const double* w,
+                               std::size_t n) const;
+};
+
+// Points as coordinate arrays with a weight each (whole numbers).
+struct WeightedPoints {
+  std::vector<double> x, y, z, w;
+  std::size_t size() const { return x.size(); }
+  void push_back(const Vec3& p, double weight) {
+    x.push_back(p.x());
+    y.push_back(p.y());
+    z.push_back(p.z());
+    w.push_back(weight);
+  }
+  std::uint64_t weight_in_view(const FrustumTest& t, std::size_t first, std::size_t last) const {
+    return t.weight_in_view(x.data() + first, y.data() + first, z.data() + first, w.data() + first, last - first);
+  }
+};
+
 class VisibilityModel {
  public:
   VisibilityModel(const std::vector<Vec3>& points, const SurfaceUnits& units, const SparseOccupancy& occlusion,
-                  const Camera& camera)
-      : points_(points), units_(units), occlusion_(occlusion), camera_(camera) {}
+                  const Camera& camera);
 
   const Camera& camera() const { return camera_; }
   const SurfaceUnits& units() const { return units_; }
@@ -29,9 +54,11 @@ class VisibilityModel {
   // The units seen from `pose`, ascending; with `skip`, units u with skip[u] set are left out
   // (not tested at all: the cost of a query falls with what is already covered).
   UnitSet visible_units(const Pose& pose, const std::vector<char>* skip = nullptr) const;
-  // An upper bound of what `pose` can add: the points of the units in its frustum and range
-  // (occlusion not tested) that `skip` does not mark.
-  std::uint64_t frustum_weight(const Pose& pose, const std::vector<char>& skip) const;
+  // An upper bound of what `pose` can add: the sum over the units in its frustum and range
+  // (occlusion not tested) of `weights` (per unit; a covered unit's is 0).
+  std::uint64_t frustum_weight(const Pose& pose, const std::vector<double>& weights) const;
+  // Unit u's representative point.
+  const Vec3& rep_point(std::uint32_t u) const { return points_[units_.rep(u)]; }
   // Whether unit u is seen from `pose`.
   bool sees_unit(const Pose& pose, std::uint32_t u) const;
   // Whether cloud point i is seen from `pose`.
@@ -51,8 +78,13 @@ class VisibilityModel {
   void for_units_in_frustum(const CameraFrame& frame, const Vec3& eye, const std::vector<char>* skip,
                             Visit&& visit) const;
 
+  // Calls visit(first, last) for the unit ranges of the coarse cells that may meet the frustum.
+  template <class Visit>
+  void for_cells_in_frustum(const CameraFrame& frame, const Vec3& eye, Visit&& visit) const;
+
   const std::vector<Vec3>& points_;
   const SurfaceUnits& units_;
+  WeightedPoints reps_;  // per unit: its representative point (weights unused)
   const SparseOccupancy& occlusion_;
   Camera camera_;
 };

@@ -1,0 +1,144 @@
+// The greedy set cover's parts against brute force: the array frustum test against
+// Camera::in_frustum point for point, and the lazy cover's picks against the exact gains of every
+// candidate, recounted after every pick (the plain greedy's choice).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "fcplan/geometry/sparse_occupancy.hpp"
+#include "fcplan/geometry/voxel_grid.hpp"
+#include "fcplan/scenes/synthetic.hpp"
+#include "fcplan/viewpoints/lazy_cover.hpp"
+#include "fcplan/viewpoints/visibility_sets.hpp"
+
+namespace fcplan {
+namespace {
+
+Vec3 uniform(std::mt19937_64& rng, double lo, double hi) {
+  std::uniform_real_distribution<double> d(lo, hi);
+  return Vec3(d(rng), d(rng), d(rng));
+}
+
+// Points in view, out of view, and on (or a rounding away from) each of the frustum's boundaries:
+// the four side planes and the range sphere.
+TEST(FrustumTest, WeightInViewAgreesWithCameraInFrustumPointForPoint) {
+  CameraConfig cc;
+  cc.hfov_deg = 75;
+  cc.vfov_deg = 55;
+  cc.max_range_m = 11;
+  const Camera camera(cc);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-3.2, 3.2), unit(0.0, 1.0);
+  long in = 0, out = 0;
+  for (int pose = 0; pose < 200; ++pose) {
+    const Vec3 eye = uniform(rng, -20, 20);
+    const CameraFrame f = CameraFrame::of(0.5 * angle(rng), angle(rng));
+    const FrustumTest test(camera, f, eye);
+    WeightedPoints pts;
+    for (int k = 0; k < 400; ++k) {
+      const double depth = 12.0 * unit(rng);
+      const double sh = (2 * unit(rng) - 1) * camera.tan_half_hfov(), sv = (2 * unit(rng) - 1) * camera.tan_half_vfov();
+      Vec3 p;
+      switch (k % 4) {
+        case 0: p = eye + uniform(rng, -12, 12); break;                                            // anywhere
+        case 1: p = eye + depth * (f.forward + (k % 8 < 4 ? 1 : -1) * camera.tan_half_hfov() * f.left + sv * f.up); break;  // side planes
+        case 2: p = eye + depth * (f.forward + sh * f.left + (k % 8 < 4 ? 1 : -1) * camera.tan_half_vfov() * f.up); break;  // top, bottom
+        default: p = eye + cc.max_range_m * (f.forward + sh * f.left + sv * f.up).normalized(); break;                       // range
+      }
+      pts.push_back(p, static_cast<double>(1 + k % 5));
+    }
+    std::uint64_t expected = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Vec3 p(pts.x[i], pts.y[i], pts.z[i]);
+      const bool seen = camera.in_frustum(f, eye, p);
+      ASSERT_EQ(pts.weight_in_view(test, i, i + 1), seen ? static_cast<std::uint64_t>(pts.w[i]) : 0u)
+          << "pose " << pose << " point " << i;
+      expected += seen ? static_cast<std::uint64_t>(pts.w[i]) : 0u;
+      (seen ? in : out) += 1;
+    }
+    ASSERT_EQ(pts.weight_in_view(test, 0, pts.size()), expected);
+  }
+  EXPECT_GT(in, 10000);
+  EXPECT_GT(out, 10000);
+}
+
+// The exact gain of every candidate below `pool` given what is covered: the plain greedy's view.
+std::vector<std::uint64_t> exact_gains(const std::vector<UnitSet>& seen, std::size_t pool, const SurfaceUnits& units,
+                                       const std::vector<char>& covered) {
+  std::vector<std::uint64_t> out(pool, 0);
+  for (std::size_t i = 0; i < pool; ++i)
+    for (std::uint32_t u : seen[i])
+      if (!covered[u]) out[i] += units.weight(u);
+  return out;
+}
+
+// Boxes and a tube on a plane, poses all around: occlusion matters, so frustum bounds are loose
+// and the lazy cover must still pick exactly what the plain greedy picks.
+TEST(LazyCover, EachPickHasTheLargestExactGainOfItsTurn) {
+  std::vector<Vec3> points = scenes::sample_tubes({{Vec3(0, 0, 0), Vec3(0, 0, 8), 1.5, false, false}}, 0.2);
+  std::mt19937_64 rng(7);
+  for (int b = 0; b < 3; ++b) {
+    const Vec3 c = uniform(rng, -8, 8);
+    for (double x = -1.5; x <= 1.5; x += 0.2)
+      for (double y = -1.5; y <= 1.5; y += 0.2) {
+        points.push_back(Vec3(c.x() + x, c.y() + y, 0.0));
+        points.push_back(Vec3(c.x() + x, c.y() + y, 3.0));
+        points.push_back(Vec3(c.x() + x, c.y() - 1.5, 0.2 * std::floor(15.0 * (y + 1.5) / 3.0)));
+      }
+  }
+  Aabb bounds{Vec3::Constant(1e9), Vec3::Constant(-1e9)};
+  for (const Vec3& p : points) bounds.min = bounds.min.cwiseMin(p), bounds.max = bounds.max.cwiseMax(p);
+  const VoxelGrid lattice(Aabb{bounds.min - Vec3::Constant(0.5), bounds.max + Vec3::Constant(0.5)}, 0.4, 0.0);
+  const SurfaceUnits units(points, lattice);
+  const SparseOccupancy occlusion = SparseOccupancy::of_points(points, 0.2);
+  CameraConfig cc;
+  cc.max_range_m = 11;
+  const Camera camera(cc);
+  const VisibilityModel visibility(points, units, occlusion, camera);
+
+  std::vector<Pose> poses;
+  std::uniform_real_distribution<double> d(-14, 14), h(0.5, 10);
+  while (poses.size() < 300) {
+    const Vec3 eye(d(rng), d(rng), h(rng));
+    if (eye.head<2>().norm() < 4.0) continue;
+    Pose p{eye, 0.0, 0.0};
+    look_at(eye, uniform(rng, -6, 6).cwiseProduct(Vec3(1, 1, 0.5)) + Vec3(0, 0, 3), p.pitch_rad, p.yaw_rad);
+    poses.push_back(p);
+  }
+  const std::vector<UnitSet> seen = visibility.visible_units(poses);
+  const std::uint64_t min_gain = 3;
+
+  for (int batch : {1, 16}) {
+    LazyCover cover(visibility, 0.0, batch);
+    // In two pools, the second added after some picks (as the densifying rounds do).
+    const std::vector<Pose> first(poses.begin(), poses.begin() + 150), second(poses.begin() + 150, poses.end());
+    cover.add(first, std::vector<int>(first.size(), 0));
+    cover.run(min_gain, units.point_count() / 3);
+    const std::size_t early = cover.picks().size();
+    ASSERT_GT(early, 0u);
+    cover.add(second, std::vector<int>(second.size(), 0));
+    cover.run(min_gain);
+    ASSERT_GE(cover.picks().size(), early + 5) << "batch " << batch;
+    // Each pick has the largest exact gain of the pool at its turn (ties may go either way).
+    std::vector<char> covered(units.size(), 0);
+    std::uint64_t points = 0;
+    for (std::size_t k = 0; k < cover.picks().size(); ++k) {
+      const std::vector<std::uint64_t> g = exact_gains(seen, k < early ? 150 : poses.size(), units, covered);
+      const int pick = cover.picks()[k];
+      ASSERT_EQ(g[pick], *std::max_element(g.begin(), g.end())) << "batch " << batch << " pick " << k;
+      ASSERT_GE(g[pick], min_gain);
+      ASSERT_EQ(cover.gains()[k], g[pick]);
+      for (std::uint32_t u : seen[pick])
+        if (!covered[u]) covered[u] = 1, points += units.weight(u);
+    }
+    // It stopped because nothing left adds min_gain points.
+    const std::vector<std::uint64_t> g = exact_gains(seen, poses.size(), units, covered);
+    EXPECT_LT(*std::max_element(g.begin(), g.end()), min_gain) << "batch " << batch;
+    EXPECT_EQ(cover.covered_points(), points);
+  }
+}
+
+}  // namespace
+}  // namespace fcplan
