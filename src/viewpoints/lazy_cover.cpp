@@ -1,6 +1,8 @@
 #include "fcplan/viewpoints/lazy_cover.hpp"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 
 #include <algorithm>
 #include <limits>
@@ -132,7 +134,9 @@ void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
     std::vector<char> evaluate(batch.size(), 0);
     for (std::size_t k = 0; k < batch.size(); ++k)
       evaluate[k] = !evaluated_[batch[k]] && stamp_[batch[k]] == picks_.size();
-    tbb::parallel_for(std::size_t{0}, batch.size(), [&](std::size_t k) {
+    // One task per entry (simple partitioner): entries cost from a microsecond (a refresh) to a
+    // tenth of a millisecond (an evaluation), and chunks of them leave a core idle.
+    const auto work = [&](std::size_t k) {
       const int i = batch[k];
       if (evaluated_[i]) {
         value[k] = gain(i);
@@ -144,7 +148,13 @@ void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
       } else {
         value[k] = refreshed_bound(i);
       }
-    });
+    };
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, batch.size(), 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t k = r.begin(); k != r.end(); ++k) work(k);
+        },
+        tbb::simple_partitioner());
     for (std::size_t k = 0; k < batch.size(); ++k) {
       if (evaluate[k]) {
         evaluated_[batch[k]] = 1;
