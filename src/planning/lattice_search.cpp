@@ -3,7 +3,7 @@
 #include "lattice_search.hpp"
 
 #include <algorithm>
-#include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -42,10 +42,22 @@ const std::vector<Move>& moves() {
 
 // The exact lattice distance in free space (3D octile), in voxels: a consistent heuristic.
 float octile(int dx, int dy, int dz) {
-  std::array<int, 3> d{std::abs(dx), std::abs(dy), std::abs(dz)};
-  std::sort(d.begin(), d.end());
-  return static_cast<float>((std::sqrt(3.0) - std::sqrt(2.0)) * d[0] + (std::sqrt(2.0) - 1.0) * d[1] + d[2]);
+  const int a = std::abs(dx), b = std::abs(dy), c = std::abs(dz);
+  const int most = std::max(a, std::max(b, c)), least = std::min(a, std::min(b, c));
+  const int middle = a + b + c - most - least;
+  return static_cast<float>((std::sqrt(3.0) - std::sqrt(2.0)) * least + (std::sqrt(2.0) - 1.0) * middle + most);
 }
+
+// The bits of a float >= 0 (not NaN) order as the float does.
+std::uint64_t order_bits(float v) { return std::bit_cast<std::uint32_t>(v); }
+
+// An open list entry, ordered least f first, then least h (the deepest cell), then least cell;
+// (f, h) packed into one key, as both are >= 0: one integer comparison where there were two float ones.
+struct Open {
+  std::uint64_t key;
+  std::uint32_t cell;
+  bool operator>(const Open& o) const { return key != o.key ? key > o.key : cell > o.cell; }
+};
 
 }  // namespace
 
@@ -98,17 +110,15 @@ std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* als
   constexpr float kInf = std::numeric_limits<float>::infinity();
   LargeVector<float> cost(n, kInf);
   LargeVector<std::uint8_t> from(n, 0xff);  // the move that reached the cell; bit 7 set = closed
-  struct Open {
-    float f, h;
-    std::uint32_t cell;
-    bool operator>(const Open& o) const { return f != o.f ? f > o.f : (h != o.h ? h > o.h : cell > o.cell); }
+  const auto open_entry = [](float f, float h, std::size_t cell) {
+    return Open{order_bits(f) << 32 | order_bits(h), static_cast<std::uint32_t>(cell)};
   };
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
   const auto h_of = [&](const Index3& i) { return octile(i.x() - g.x(), i.y() - g.y(), i.z() - g.z()); };
   const std::size_t start = cell_of(s), goal = cell_of(g);
   const float w = static_cast<float>(weight);
   cost[start] = 0.0f;
-  open.push({w * h_of(s), h_of(s), static_cast<std::uint32_t>(start)});
+  open.push(open_entry(w * h_of(s), h_of(s), start));
   while (!open.empty()) {
     const Open top = open.top();
     open.pop();
@@ -131,7 +141,7 @@ std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* als
       cost[next] = nc;
       from[next] = static_cast<std::uint8_t>(m);
       const float h = h_of(at + all[m].step);
-      open.push({nc + w * h, h, static_cast<std::uint32_t>(next)});
+      open.push(open_entry(nc + w * h, h, next));
     }
   }
   if (from[goal] == 0xff || !(from[goal] & 0x80)) return {};
