@@ -130,9 +130,11 @@ void VisibilityModel::for_cells_in_frustum(const CameraFrame& f, const Vec3& eye
 template <class Visit>
 void VisibilityModel::for_units_in_frustum(const CameraFrame& f, const Vec3& eye, const std::vector<char>* skip,
                                            Visit&& visit) const {
+  const FrustumTest test(camera_, f, eye);
+  const double *x = reps_.x.data(), *y = reps_.y.data(), *z = reps_.z.data();
   for_cells_in_frustum(f, eye, [&](std::uint32_t first, std::uint32_t last) {
     for (std::uint32_t u = first; u < last; ++u)
-      if ((!skip || !(*skip)[u]) && camera_.in_frustum(f, eye, points_[units_.rep(u)])) visit(u);
+      if ((!skip || !(*skip)[u]) && test.holds(x[u], y[u], z[u])) visit(u);
   });
 }
 

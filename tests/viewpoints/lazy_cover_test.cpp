@@ -53,6 +53,7 @@ TEST(FrustumTest, WeightInViewAgreesWithCameraInFrustumPointForPoint) {
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const Vec3 p(pts.x[i], pts.y[i], pts.z[i]);
       const bool seen = camera.in_frustum(f, eye, p);
+      ASSERT_EQ(test.holds(p.x(), p.y(), p.z()), seen) << "pose " << pose << " point " << i;
       ASSERT_EQ(pts.weight_in_view(test, i, i + 1), seen ? static_cast<std::uint64_t>(pts.w[i]) : 0u)
           << "pose " << pose << " point " << i;
       expected += seen ? static_cast<std::uint64_t>(pts.w[i]) : 0u;

@@ -5,6 +5,7 @@
 // cores (oneTBB), one result slot per pose, so results never depend on the thread count.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +23,14 @@ struct FrustumTest {
   double e[3], f[3], l[3], u[3];  // eye; forward, left and up axes
   double tan_h, tan_v, range_sq;
   FrustumTest(const Camera& camera, const CameraFrame& frame, const Vec3& eye);
+  // Whether the point (px, py, pz) is in view.
+  bool holds(double px, double py, double pz) const {
+    const double dx = px - e[0], dy = py - e[1], dz = pz - e[2];
+    const double depth = dx * f[0] + dy * f[1] + dz * f[2];
+    if (depth <= 0.0 || dx * dx + dy * dy + dz * dz > range_sq) return false;
+    return std::fabs(dx * l[0] + dy * l[1] + dz * l[2]) <= tan_h * depth &&
+           std::fabs(dx * u[0] + dy * u[1] + dz * u[2]) <= tan_v * depth;
+  }
   // The sum of w[i] over the points (x[i], y[i], z[i]), i < n, in view.
   std::uint64_t weight_in_view(const double* x, const double* y, const double* z, const double* w,
                                std::size_t n) const;
