@@ -3,7 +3,7 @@
 //   eq. 3 poses along the sampling rays (candidates.cpp);
 //   V-B  visibility by bidirectional ray casting (visibility_sets.cpp);
 //   then the choice of viewpoints, by the paper's V-C (paper_flow.cpp) or by a lazy greedy set
-//   cover (greedy_flow.cpp, the default: see docs/viewpoints.md for what each contributes).
+//   cover (greedy_flow.cpp, the default: see docs/benchmark.md, "What each step contributes").
 #include <tbb/parallel_for.h>
 
 #include "fcplan/core/error.hpp"

@@ -52,7 +52,7 @@ struct ViewpointResult {
   int surface_voxels = 0;                // coverage units (occupied map voxels)
   std::uint64_t total_points = 0;        // cloud points in them
   std::uint64_t covered_points = 0;      // points of the units the viewpoints see
-  std::vector<ViewpointStep> steps;      // per step, in order (docs/viewpoints.md)
+  std::vector<ViewpointStep> steps;      // per step, in order (report.json viewpoint_steps)
   std::vector<std::uint64_t> pick_gains; // greedy method: points each pick added, in pick order
   double map_time_ms = 0.0;              // volumetric map and internal space
   double time_ms = 0.0;                  // the rest: viewpoint generation after the map
