@@ -40,15 +40,29 @@ FrustumTest::FrustumTest(const Camera& camera, const CameraFrame& frame, const V
   }
 }
 
+// An AVX2 copy chosen at load time (an ifunc) on x86-64, except under ThreadSanitizer: its
+// runtime is not up yet when the loader runs the chooser, and the program dies before main.
+#if defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define FCPLAN_NO_TARGET_CLONES 1
+#endif
+#endif
+#if defined(__SANITIZE_THREAD__)
+#define FCPLAN_NO_TARGET_CLONES 1
+#endif
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(FCPLAN_NO_TARGET_CLONES)
+#define FCPLAN_AVX2_CLONE __attribute__((target_clones("avx2", "default")))
+#else
+#define FCPLAN_AVX2_CLONE
+#endif
+
 namespace {
 
 // Branch-free, so that it vectorises; the weights are whole numbers, so the sum is exact in any
 // order (below 2^53). On x86-64 an AVX2 copy is chosen at load time where the CPU has it (twice as
 // fast here); it computes the same IEEE products and sums (AVX2 implies no fused multiply-add).
 // A free function: clang takes target_clones only on a function's first declaration.
-#if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+FCPLAN_AVX2_CLONE
 std::uint64_t weight_in_frustum(const FrustumTest& t, const double* x, const double* y, const double* z,
                                 const double* w, std::size_t n) {
   const double e0 = t.e[0], e1 = t.e[1], e2 = t.e[2], f0 = t.f[0], f1 = t.f[1], f2 = t.f[2];

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <random>
 
+#include "fcplan/geometry/bidirectional_cast.hpp"
 #include "fcplan/geometry/sparse_occupancy.hpp"
+#include "fcplan/geometry/visibility.hpp"
 #include "fcplan/geometry/voxel_grid.hpp"
 #include "fcplan/scenes/synthetic.hpp"
 #include "fcplan/viewpoints/lazy_cover.hpp"
@@ -63,6 +65,52 @@ TEST(FrustumTest, WeightInViewAgreesWithCameraInFrustumPointForPoint) {
   }
   EXPECT_GT(in, 10000);
   EXPECT_GT(out, 10000);
+}
+
+// visible_units against brute force: every unit whose representative is in view and has a line
+// of sight by the one-way walk, over random poses around boxes on a plane.
+TEST(VisibilityModel, VisibleUnitsAreTheUnitsInViewWithALineOfSight) {
+  std::mt19937_64 rng(9);
+  std::vector<Vec3> points;
+  for (int b = 0; b < 6; ++b) {
+    const Vec3 c = uniform(rng, -10, 10).cwiseProduct(Vec3(1, 1, 0.2)) + Vec3(0, 0, 2);
+    for (double x = -1.5; x <= 1.5; x += 0.15)
+      for (double y = -1.5; y <= 1.5; y += 0.15) {
+        points.push_back(c + Vec3(x, y, -1.5));
+        points.push_back(c + Vec3(x, y, 1.5));
+        points.push_back(c + Vec3(x, -1.5, y));
+        points.push_back(c + Vec3(-1.5, x, y));
+      }
+  }
+  Aabb bounds{Vec3::Constant(1e9), Vec3::Constant(-1e9)};
+  for (const Vec3& p : points) bounds.min = bounds.min.cwiseMin(p), bounds.max = bounds.max.cwiseMax(p);
+  const VoxelGrid lattice(Aabb{bounds.min - Vec3::Constant(0.5), bounds.max + Vec3::Constant(0.5)}, 0.4, 0.0);
+  const SurfaceUnits units(points, lattice);
+  const SparseOccupancy occlusion = SparseOccupancy::of_points(points, 0.2);
+  const VoxelGrid dense = occupancy_grid(points, 0.2);
+  CameraConfig cc;
+  cc.max_range_m = 11;
+  const Camera camera(cc);
+  const VisibilityModel visibility(points, units, occlusion, camera);
+  std::vector<char> skip(units.size(), 0);
+  for (std::size_t u = 0; u < units.size(); u += 7) skip[u] = 1;
+  long seen_total = 0;
+  for (int k = 0; k < 60; ++k) {
+    Pose pose{uniform(rng, -14, 14).cwiseProduct(Vec3(1, 1, 0.4)) + Vec3(0, 0, 5), 0.0, 0.0};
+    look_at(pose.position, uniform(rng, -8, 8).cwiseProduct(Vec3(1, 1, 0.2)) + Vec3(0, 0, 2), pose.pitch_rad, pose.yaw_rad);
+    const CameraFrame f = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
+    for (const bool with_skip : {false, true}) {
+      UnitSet expected;
+      for (std::uint32_t u = 0; u < units.size(); ++u) {
+        const Vec3& p = points[units.rep(u)];
+        if ((!with_skip || !skip[u]) && camera.in_frustum(f, pose.position, p) && line_of_sight_one_way(dense, pose.position, p))
+          expected.push_back(u);
+      }
+      ASSERT_EQ(visibility.visible_units(pose, with_skip ? &skip : nullptr), expected) << "pose " << k;
+      seen_total += static_cast<long>(expected.size());
+    }
+  }
+  EXPECT_GT(seen_total, 1000);
 }
 
 // The exact gain of every candidate below `pool` given what is covered: the plain greedy's view.
