@@ -76,7 +76,7 @@ class LazyCover {
   std::vector<std::uint64_t> gains_;
   std::vector<char> covered_;
   std::vector<double> uncovered_weight_;  // per unit: its points, 0 once covered
-  WeightedPoints credit_points_;                  // the credited units of every pick, pick by pick
+  WeightedPoints credit_points_;          // the credited units of every pick, pick by pick
   std::uint64_t covered_points_ = 0;
   int evaluations_ = 0, refreshes_ = 0;
 };

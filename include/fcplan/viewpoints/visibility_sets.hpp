@@ -74,10 +74,6 @@ class VisibilityModel {
   bool sees_point(const CameraFrame& frame, const Vec3& eye, std::uint32_t i) const;
   // The bounds of the frustum cut at depth = range (it holds every point in range of the camera).
   Aabb frustum_box(const CameraFrame& frame, const Vec3& eye) const;
-  // Whether unit u's representative lies in the frustum and range (occlusion not tested).
-  bool in_view(const CameraFrame& frame, const Vec3& eye, std::uint32_t u) const {
-    return camera_.in_frustum(frame, eye, points_[units_.rep(u)]);
-  }
   // visible_units of every pose, in parallel.
   std::vector<UnitSet> visible_units(const std::vector<Pose>& poses) const;
 
