@@ -96,7 +96,7 @@ std::uint64_t FrustumTest::weight_in_view(const double* x, const double* y, cons
 VisibilityModel::VisibilityModel(const std::vector<Vec3>& points, const SurfaceUnits& units,
                                  const SparseOccupancy& occlusion, const Camera& camera)
     : points_(points), units_(units), occlusion_(occlusion), camera_(camera) {
-  for (std::size_t u = 0; u < units_.size(); ++u) reps_.push_back(points_[units_.rep(u)], 0);
+  for (std::size_t u = 0; u < units_.size(); ++u) reps_.push_back(points_[units_.rep(u)]);
 }
 
 bool VisibilityModel::sees_point(const CameraFrame& frame, const Vec3& eye, std::uint32_t i) const {

@@ -36,14 +36,22 @@ struct FrustumTest {
                                std::size_t n) const;
 };
 
-// Points as coordinate arrays with a weight each (whole numbers).
-struct WeightedPoints {
-  std::vector<double> x, y, z, w;
+// Points as coordinate arrays.
+struct PointArrays {
+  std::vector<double> x, y, z;
   std::size_t size() const { return x.size(); }
-  void push_back(const Vec3& p, double weight) {
+  void push_back(const Vec3& p) {
     x.push_back(p.x());
     y.push_back(p.y());
     z.push_back(p.z());
+  }
+};
+
+// Points as coordinate arrays with a weight each (whole numbers).
+struct WeightedPoints : PointArrays {
+  std::vector<double> w;
+  void push_back(const Vec3& p, double weight) {
+    PointArrays::push_back(p);
     w.push_back(weight);
   }
   std::uint64_t weight_in_view(const FrustumTest& t, std::size_t first, std::size_t last) const {
@@ -89,7 +97,7 @@ class VisibilityModel {
 
   const std::vector<Vec3>& points_;
   const SurfaceUnits& units_;
-  WeightedPoints reps_;  // per unit: its representative point (weights unused)
+  PointArrays reps_;  // per unit: its representative point
   const SparseOccupancy& occlusion_;
   Camera camera_;
 };
