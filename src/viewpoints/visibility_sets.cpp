@@ -1,5 +1,6 @@
 #include "fcplan/viewpoints/visibility_sets.hpp"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "fcplan/geometry/bidirectional_cast.hpp"
@@ -155,9 +156,27 @@ void VisibilityModel::for_units_in_frustum(const CameraFrame& f, const Vec3& eye
 UnitSet VisibilityModel::visible_units(const Pose& pose, const std::vector<char>* skip) const {
   const CameraFrame f = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
   UnitSet seen;
-  for_units_in_frustum(f, pose.position, skip, [&](std::uint32_t u) {
-    if (line_of_sight_bidirectional(occlusion_, pose.position, points_[units_.rep(u)])) seen.push_back(u);
+  for_units_in_frustum(f, pose.position, skip, [&](std::uint32_t u) { seen.push_back(u); });
+  // The line-of-sight walks, split into chunks that other cores may take: a batch of the greedy
+  // cover often holds one or two evaluations among cheap bound refreshes, and one core would wait
+  // for the other's walks (Pipe: 2 cores gave 1.5x over 1). Each unit's answer lands in its own slot, so the set does not depend on
+  // how the chunks are shared out.
+  const auto clear = [&](std::uint32_t u) {
+    return line_of_sight_bidirectional(occlusion_, pose.position, points_[units_.rep(u)]);
+  };
+  constexpr std::size_t kChunk = 128;
+  if (seen.size() <= 2 * kChunk) {
+    std::erase_if(seen, [&](std::uint32_t u) { return !clear(u); });
+    return seen;
+  }
+  std::vector<char> keep(seen.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seen.size(), kChunk), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) keep[k] = clear(seen[k]);
   });
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < seen.size(); ++k)
+    if (keep[k]) seen[n++] = seen[k];
+  seen.resize(n);
   return seen;
 }
 
