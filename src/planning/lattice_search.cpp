@@ -99,13 +99,28 @@ std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* als
   occ[cell_of(s)] = 0;
   occ[cell_of(g)] = 0;
 
+  // A cell's 3 x 3 x 3 neighbourhood as 27 bits, bit (dz+1)*9 + (dy+1)*3 + (dx+1) set where
+  // blocked, read as nine rows of three cells; a move is allowed when none of the bits of its
+  // target and swept cells is set (the same test as reading those cells one by one).
   const std::vector<Move>& all = moves();
+  const auto bit_of = [](const Index3& d) { return (d.z() + 1) * 9 + (d.y() + 1) * 3 + (d.x() + 1); };
   std::vector<long> step_off(all.size());
-  std::vector<std::vector<long>> swept_off(all.size());
+  std::vector<std::uint32_t> needs(all.size(), 0);
   for (std::size_t m = 0; m < all.size(); ++m) {
     step_off[m] = all[m].step.x() * sx + all[m].step.y() * sy + all[m].step.z() * sz;
-    for (const Index3& e : all[m].swept) swept_off[m].push_back(e.x() * sx + e.y() * sy + e.z() * sz);
+    needs[m] = 1u << bit_of(all[m].step);
+    for (const Index3& e : all[m].swept) needs[m] |= 1u << bit_of(e);
   }
+  const auto neighbourhood = [&](std::size_t c) {
+    std::uint32_t mask = 0;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const std::uint8_t* row = occ.data() + (static_cast<long>(c) + dz * sz + dy * sy - 1);
+        const std::uint32_t three = row[0] | (row[1] << 1) | (row[2] << 2);  // bytes are 0 or 1
+        mask |= three << ((dz + 1) * 9 + (dy + 1) * 3);
+      }
+    return mask;
+  };
 
   constexpr float kInf = std::numeric_limits<float>::infinity();
   LargeVector<float> cost(n, kInf);
@@ -130,12 +145,11 @@ std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* als
     const Index3 at(static_cast<int>(c % sy) + base.x(), static_cast<int>((c / sy) % dims.y()) + base.y(),
                     static_cast<int>(c / sz) + base.z());
     const float here = cost[c];
+    const std::uint32_t blocked_near = neighbourhood(c);
     for (std::size_t m = 0; m < all.size(); ++m) {
+      if (blocked_near & needs[m]) continue;
       const std::size_t next = c + step_off[m];
-      if (occ[next] || (from[next] != 0xff && (from[next] & 0x80))) continue;
-      bool clear = true;
-      for (const long o : swept_off[m]) clear = clear && !occ[c + o];
-      if (!clear) continue;
+      if (from[next] != 0xff && (from[next] & 0x80)) continue;
       const float nc = here + all[m].length;
       if (nc >= cost[next]) continue;
       cost[next] = nc;
