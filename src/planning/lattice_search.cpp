@@ -59,59 +59,72 @@ struct Open {
   bool operator>(const Open& o) const { return key != o.key ? key > o.key : cell > o.cell; }
 };
 
-}  // namespace
+// The search box: [lo, hi] with a one-cell blocked rim, its cells' blocked flags in a local byte
+// array so that every neighbour test is one read at a precomputed offset; the moves' offsets and
+// the neighbourhood bits each needs free.
+struct SearchBox {
+  Index3 base, dims;
+  long sy = 0, sz = 0;
+  std::size_t n = 0;
+  LargeVector<std::uint8_t> occ;
+  std::vector<long> step_off;
+  std::vector<std::uint32_t> needs;
 
-std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo, const Index3& hi, const Index3& s,
-                                  const Index3& g, double weight) {
-  // The local box has a one-cell blocked rim around [lo, hi].
-  const Index3 base = lo - Index3::Ones();
-  const Index3 dims = hi - lo + Index3::Constant(3);
-  const double count = double(dims.x()) * dims.y() * dims.z();
-  if (count > 4.0e8)
-    throw PlanningError("path search box of " + std::to_string(dims.x()) + " x " + std::to_string(dims.y()) + " x " +
-                        std::to_string(dims.z()) + " voxels is too large; raise scene.map_resolution_m");
-  const std::size_t n = static_cast<std::size_t>(count);
-  const long sx = 1, sy = dims.x(), sz = static_cast<long>(dims.x()) * dims.y();
-  const auto cell_of = [&](const Index3& i) {
-    return static_cast<std::size_t>((i.z() - base.z()) * sz + (i.y() - base.y()) * sy + (i.x() - base.x()));
-  };
-  // The rim blocked, the inside free, then the grid's rows copied in (outside the grid is free).
-  LargeVector<std::uint8_t> occ(n, 0);
-  for (int z = base.z(); z < base.z() + dims.z(); ++z)
-    for (int y = base.y(); y < base.y() + dims.y(); ++y) {
-      const bool rim_row = z == base.z() || z == hi.z() + 1 || y == base.y() || y == hi.y() + 1;
-      const std::size_t row = cell_of({base.x(), y, z});
-      if (rim_row) {
-        std::fill_n(occ.begin() + static_cast<std::ptrdiff_t>(row), dims.x(), std::uint8_t{1});
-        continue;
+  SearchBox(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo, const Index3& hi,
+            const Index3& s, const Index3& g)
+      : base(lo - Index3::Ones()), dims(hi - lo + Index3::Constant(3)) {
+    const double count = double(dims.x()) * dims.y() * dims.z();
+    if (count > 4.0e8)
+      throw PlanningError("path search box of " + std::to_string(dims.x()) + " x " + std::to_string(dims.y()) + " x " +
+                          std::to_string(dims.z()) + " voxels is too large; raise scene.map_resolution_m");
+    n = static_cast<std::size_t>(count);
+    sy = dims.x();
+    sz = static_cast<long>(dims.x()) * dims.y();
+    // The rim blocked, the inside free, then the grid's rows copied in (outside the grid is free).
+    occ.assign(n, 0);
+    for (int z = base.z(); z < base.z() + dims.z(); ++z)
+      for (int y = base.y(); y < base.y() + dims.y(); ++y) {
+        const bool rim_row = z == base.z() || z == hi.z() + 1 || y == base.y() || y == hi.y() + 1;
+        const std::size_t row = cell_of({base.x(), y, z});
+        if (rim_row) {
+          std::fill_n(occ.begin() + static_cast<std::ptrdiff_t>(row), dims.x(), std::uint8_t{1});
+          continue;
+        }
+        occ[row] = occ[row + dims.x() - 1] = 1;
+        const Index3& gd = blocked.dims();
+        if (y < 0 || y >= gd.y() || z < 0 || z >= gd.z()) continue;
+        const int x0 = std::max(lo.x(), 0), x1 = std::min(hi.x(), gd.x() - 1);
+        if (x0 > x1) continue;
+        const std::size_t from_cell = blocked.linear({x0, y, z}), to_cell = cell_of({x0, y, z});
+        for (int k = 0; k <= x1 - x0; ++k) {
+          occ[to_cell + k] = blocked.data()[from_cell + k];
+          if (also_blocked) occ[to_cell + k] |= also_blocked->data()[from_cell + k];
+        }
       }
-      occ[row] = occ[row + dims.x() - 1] = 1;
-      const Index3& gd = blocked.dims();
-      if (y < 0 || y >= gd.y() || z < 0 || z >= gd.z()) continue;
-      const int x0 = std::max(lo.x(), 0), x1 = std::min(hi.x(), gd.x() - 1);
-      if (x0 > x1) continue;
-      const std::size_t from_cell = blocked.linear({x0, y, z}), to_cell = cell_of({x0, y, z});
-      for (int k = 0; k <= x1 - x0; ++k) {
-        occ[to_cell + k] = blocked.data()[from_cell + k];
-        if (also_blocked) occ[to_cell + k] |= also_blocked->data()[from_cell + k];
-      }
+    occ[cell_of(s)] = 0;
+    occ[cell_of(g)] = 0;
+    // A cell's 3 x 3 x 3 neighbourhood as 27 bits, bit (dz+1)*9 + (dy+1)*3 + (dx+1) set where
+    // blocked; a move is allowed when none of the bits of its target and swept cells is set (the
+    // same test as reading those cells one by one). Moves are symmetric: the move back spans the
+    // same box.
+    const std::vector<Move>& all = moves();
+    const auto bit_of = [](const Index3& d) { return (d.z() + 1) * 9 + (d.y() + 1) * 3 + (d.x() + 1); };
+    step_off.resize(all.size());
+    needs.assign(all.size(), 0);
+    for (std::size_t m = 0; m < all.size(); ++m) {
+      step_off[m] = all[m].step.x() + all[m].step.y() * sy + all[m].step.z() * sz;
+      needs[m] = 1u << bit_of(all[m].step);
+      for (const Index3& e : all[m].swept) needs[m] |= 1u << bit_of(e);
     }
-  occ[cell_of(s)] = 0;
-  occ[cell_of(g)] = 0;
-
-  // A cell's 3 x 3 x 3 neighbourhood as 27 bits, bit (dz+1)*9 + (dy+1)*3 + (dx+1) set where
-  // blocked, read as nine rows of three cells; a move is allowed when none of the bits of its
-  // target and swept cells is set (the same test as reading those cells one by one).
-  const std::vector<Move>& all = moves();
-  const auto bit_of = [](const Index3& d) { return (d.z() + 1) * 9 + (d.y() + 1) * 3 + (d.x() + 1); };
-  std::vector<long> step_off(all.size());
-  std::vector<std::uint32_t> needs(all.size(), 0);
-  for (std::size_t m = 0; m < all.size(); ++m) {
-    step_off[m] = all[m].step.x() * sx + all[m].step.y() * sy + all[m].step.z() * sz;
-    needs[m] = 1u << bit_of(all[m].step);
-    for (const Index3& e : all[m].swept) needs[m] |= 1u << bit_of(e);
   }
-  const auto neighbourhood = [&](std::size_t c) {
+  std::size_t cell_of(const Index3& i) const {
+    return static_cast<std::size_t>((i.z() - base.z()) * sz + (i.y() - base.y()) * sy + (i.x() - base.x()));
+  }
+  Index3 index_of(std::size_t c) const {
+    return {static_cast<int>(c % sy) + base.x(), static_cast<int>((c / sy) % dims.y()) + base.y(),
+            static_cast<int>(c / sz) + base.z()};
+  }
+  std::uint32_t neighbourhood(std::size_t c) const {  // read as nine rows of three cells
     std::uint32_t mask = 0;
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy) {
@@ -120,52 +133,59 @@ std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* als
         mask |= three << ((dz + 1) * 9 + (dy + 1) * 3);
       }
     return mask;
-  };
+  }
+};
 
+constexpr std::uint8_t kNoMove = 0xff;
+
+}  // namespace
+
+std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
+                                  const Index3& hi, const Index3& s, const Index3& g) {
+  const SearchBox box(blocked, also_blocked, lo, hi, s, g);
+  const std::vector<Move>& all = moves();
   constexpr float kInf = std::numeric_limits<float>::infinity();
-  LargeVector<float> cost(n, kInf);
-  LargeVector<std::uint8_t> from(n, 0xff);  // the move that reached the cell; bit 7 set = closed
+  LargeVector<float> cost(box.n, kInf);
+  LargeVector<std::uint8_t> from(box.n, kNoMove);  // the move that reached the cell; bit 7 set = closed
   const auto open_entry = [](float f, float h, std::size_t cell) {
     return Open{order_bits(f) << 32 | order_bits(h), static_cast<std::uint32_t>(cell)};
   };
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
   const auto h_of = [&](const Index3& i) { return octile(i.x() - g.x(), i.y() - g.y(), i.z() - g.z()); };
-  const std::size_t start = cell_of(s), goal = cell_of(g);
-  const float w = static_cast<float>(weight);
+  const std::size_t start = box.cell_of(s), goal = box.cell_of(g);
   cost[start] = 0.0f;
-  open.push(open_entry(w * h_of(s), h_of(s), start));
+  open.push(open_entry(h_of(s), h_of(s), start));
   while (!open.empty()) {
     const Open top = open.top();
     open.pop();
     const std::size_t c = top.cell;
-    if (from[c] != 0xff && (from[c] & 0x80)) continue;
-    if (c == start && from[c] == 0xff) from[c] = 0x80 | 0x7f;  // closed, no parent
+    if (from[c] != kNoMove && (from[c] & 0x80)) continue;
+    if (c == start && from[c] == kNoMove) from[c] = 0x80 | 0x7f;  // closed, no parent
     else from[c] |= 0x80;
     if (c == goal) break;
-    const Index3 at(static_cast<int>(c % sy) + base.x(), static_cast<int>((c / sy) % dims.y()) + base.y(),
-                    static_cast<int>(c / sz) + base.z());
+    const Index3 at = box.index_of(c);
     const float here = cost[c];
-    const std::uint32_t blocked_near = neighbourhood(c);
+    const std::uint32_t blocked_near = box.neighbourhood(c);
     for (std::size_t m = 0; m < all.size(); ++m) {
-      if (blocked_near & needs[m]) continue;
-      const std::size_t next = c + step_off[m];
-      if (from[next] != 0xff && (from[next] & 0x80)) continue;
+      if (blocked_near & box.needs[m]) continue;
+      const std::size_t next = c + box.step_off[m];
+      if (from[next] != kNoMove && (from[next] & 0x80)) continue;
       const float nc = here + all[m].length;
       if (nc >= cost[next]) continue;
       cost[next] = nc;
       from[next] = static_cast<std::uint8_t>(m);
       const float h = h_of(at + all[m].step);
-      open.push(open_entry(nc + w * h, h, next));
+      open.push(open_entry(nc + h, h, next));
     }
   }
-  if (from[goal] == 0xff || !(from[goal] & 0x80)) return {};
+  if (from[goal] == kNoMove || !(from[goal] & 0x80)) return {};
   std::vector<Index3> path;
   Index3 at = g;
   for (std::size_t c = goal; c != start;) {
     path.push_back(at);
     const Move& m = all[from[c] & 0x7f];
     at -= m.step;
-    c = cell_of(at);
+    c = box.cell_of(at);
   }
   path.push_back(s);
   std::reverse(path.begin(), path.end());

@@ -11,8 +11,7 @@ namespace fcplan::detail {
 // the cells that `blocked` or `also_blocked` (on the same lattice; may be null) mark (cells outside
 // the grid are free; s and g are entered even when blocked). A diagonal move needs every cell of the box it spans free, so the segment between two
 // consecutive centres crosses free cells only. Empty when there is no such path.
-// `weight` >= 1 scales the heuristic (weighted A*: at most `weight` times the shortest length).
-std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo, const Index3& hi, const Index3& s,
-                                  const Index3& g, double weight = 1.0);
+std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
+                                  const Index3& hi, const Index3& s, const Index3& g);
 
 }  // namespace fcplan::detail
