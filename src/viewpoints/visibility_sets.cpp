@@ -164,7 +164,7 @@ UnitSet VisibilityModel::visible_units(const Pose& pose, const std::vector<char>
   const auto clear = [&](std::uint32_t u) {
     return line_of_sight_bidirectional(occlusion_, pose.position, points_[units_.rep(u)]);
   };
-  constexpr std::size_t kChunk = 128;
+  constexpr std::size_t kChunk = 48;
   if (seen.size() <= 2 * kChunk) {
     std::erase_if(seen, [&](std::uint32_t u) { return !clear(u); });
     return seen;
