@@ -9,8 +9,9 @@ namespace fcplan::detail {
 
 // The cells of a shortest 26-connected path from s to g that stays inside the box [lo, hi] and off
 // the cells that `blocked` or `also_blocked` (on the same lattice; may be null) mark (cells outside
-// the grid are free; s and g are entered even when blocked). A diagonal move needs every cell of the box it spans free, so the segment between two
-// consecutive centres crosses free cells only. Empty when there is no such path.
+// the grid are free; s and g are entered even when blocked). A diagonal move needs every cell of
+// the box it spans free, so the segment between two consecutive centres crosses free cells only.
+// Empty when there is no such path.
 std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
                                   const Index3& hi, const Index3& s, const Index3& g);
 

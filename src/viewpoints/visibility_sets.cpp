@@ -159,8 +159,8 @@ UnitSet VisibilityModel::visible_units(const Pose& pose, const std::vector<char>
   for_units_in_frustum(f, pose.position, skip, [&](std::uint32_t u) { seen.push_back(u); });
   // The line-of-sight walks, split into chunks that other cores may take: a batch of the greedy
   // cover often holds one or two evaluations among cheap bound refreshes, and one core would wait
-  // for the other's walks (Pipe: 2 cores gave 1.5x over 1). Each unit's answer lands in its own slot, so the set does not depend on
-  // how the chunks are shared out.
+  // for the other's walks. Each unit's answer lands in its own slot, so the set does not depend
+  // on how the chunks are shared out.
   const auto clear = [&](std::uint32_t u) {
     return line_of_sight_bidirectional(occlusion_, pose.position, points_[units_.rep(u)]);
   };

@@ -95,14 +95,14 @@ TEST(VisibilityModel, VisibleUnitsAreTheUnitsInViewWithALineOfSight) {
   std::vector<char> skip(units.size(), 0);
   for (std::size_t u = 0; u < units.size(); u += 7) skip[u] = 1;
   long seen_total = 0;
-  int large = 0;  // poses with more than 256 units in view: their walks are split into several chunks
+  int large = 0;  // poses with more than 96 units in view: their walks are split into chunks of 48
   for (int k = 0; k < 60; ++k) {
     Pose pose{uniform(rng, -14, 14).cwiseProduct(Vec3(1, 1, 0.4)) + Vec3(0, 0, 5), 0.0, 0.0};
     look_at(pose.position, uniform(rng, -8, 8).cwiseProduct(Vec3(1, 1, 0.2)) + Vec3(0, 0, 2), pose.pitch_rad, pose.yaw_rad);
     const CameraFrame f = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
     int in_view = 0;
     for (std::uint32_t u = 0; u < units.size(); ++u) in_view += camera.in_frustum(f, pose.position, points[units.rep(u)]);
-    large += in_view > 256;
+    large += in_view > 96;
     for (const bool with_skip : {false, true}) {
       UnitSet expected;
       for (std::uint32_t u = 0; u < units.size(); ++u) {
