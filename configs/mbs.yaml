@@ -30,4 +30,7 @@ planning:
   refine_trials: 10000
   return_home: false   # the paper's paths are open
 trajectory:
-  max_iterations: 400   # with 200 the optimiser leaves a limit 2.2 % over and the stretch adds 19 s (873 s); 400: 834 s
+  # The flight time is a noisy function of this budget until ~2000 iterations (800 s, 1.6 s of
+  # optimisation). Measured 2026-12-17 on two coverage paths: 400 -> 831.5 / 839.9 s,
+  # 600 -> 831.3 / 830.2 s, 800 -> 905.3 / 830.9 s (a global stretch), 2000 -> 800.7 / 800.5 s.
+  max_iterations: 600

@@ -1,8 +1,10 @@
 // The lattice search behind every detour (src/planning/lattice_search.hpp, internal to the
 // library): A* against a brute-force Dijkstra with the same moves, on random worlds of blocked
-// cells, some with an end in a pocket or sealed in a shell.
+// cells, some with an end in a pocket or sealed in a shell. The search starts at the more
+// closed-in end, so both directions run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <queue>
 #include <random>
@@ -73,7 +75,7 @@ double dijkstra(const VoxelGrid& blocked, const Index3& lo, const Index3& hi, co
 
 TEST(LatticeSearch, AStarFindsShortestPathsInRandomWorlds) {
   std::mt19937_64 rng(5);
-  int found = 0, none = 0, pockets = 0;
+  int found = 0, none = 0, pockets = 0, from_goal = 0, from_start = 0;
   for (int world = 0; world < 40; ++world) {
     VoxelGrid blocked(Aabb{Vec3::Zero(), Vec3(15.5, 11.5, 7.5)}, 1.0, 0.0);  // 17 x 13 x 9 cells
     const Index3 dims = blocked.dims();
@@ -88,12 +90,13 @@ TEST(LatticeSearch, AStarFindsShortestPathsInRandomWorlds) {
     Index3 g = cell();
     if (world % 4 == 1)  // the shell below must lie inside the grid
       g = g.cwiseMax(Index3::Constant(2)).cwiseMin(dims - Index3::Constant(3));
-    if (world % 3 == 0) {
+    if (world % 3 != 1) {  // around g, or (world % 3 == 2) around s
       ++pockets;
+      const Index3 centre = world % 3 == 0 ? g : s;
       for (int z = -3; z <= 3; ++z)
         for (int y = -3; y <= 3; ++y)
           for (int x = -3; x <= 3; ++x) {
-            const Index3 c = g + Index3(x, y, z);
+            const Index3 c = centre + Index3(x, y, z);
             if (blocked.inside(c) && std::max({std::abs(x), std::abs(y), std::abs(z)}) == 3 && z < 3) blocked.set(c, 1);
           }
     }
@@ -109,6 +112,8 @@ TEST(LatticeSearch, AStarFindsShortestPathsInRandomWorlds) {
     const Index3 lo = -Index3::Ones(), hi = dims;
     const double oracle = dijkstra(blocked, lo, hi, s, g);
     const std::vector<Index3> one_way = detail::lattice_astar(blocked, nullptr, lo, hi, s, g);
+    const int closed_s = detail::lattice_enclosure(blocked, nullptr, s), closed_g = detail::lattice_enclosure(blocked, nullptr, g);
+    ++(closed_g > closed_s ? from_goal : from_start);
     if (!std::isfinite(oracle)) {
       ++none;
       EXPECT_TRUE(one_way.empty()) << "world " << world;
@@ -124,7 +129,28 @@ TEST(LatticeSearch, AStarFindsShortestPathsInRandomWorlds) {
   }
   EXPECT_GT(found, 15);
   EXPECT_GT(none, 2);
-  EXPECT_GT(pockets, 10);
+  EXPECT_GT(pockets, 20);
+  EXPECT_GT(from_goal, 8);
+  EXPECT_GT(from_start, 8);
+}
+
+TEST(LatticeSearch, EnclosureCountsTheDirectionsThatMeetABlockedCell) {
+  VoxelGrid blocked(Aabb{Vec3::Zero(), Vec3(20.5, 20.5, 20.5)}, 1.0, 0.0);
+  const Index3 c(10, 10, 10);
+  EXPECT_EQ(detail::lattice_enclosure(blocked, nullptr, c), 0);
+  blocked.set(c + Index3(8, 0, 0), 1);  // within reach along +x
+  blocked.set(c + Index3(0, 9, 0), 1);  // beyond reach along +y
+  blocked.set(c + Index3(-3, -3, -3), 1);  // on the diagonal
+  EXPECT_EQ(detail::lattice_enclosure(blocked, nullptr, c), 2);
+  VoxelGrid also(Aabb{Vec3::Zero(), Vec3(20.5, 20.5, 20.5)}, 1.0, 0.0);
+  also.set(c + Index3(0, 0, -1), 1);
+  EXPECT_EQ(detail::lattice_enclosure(blocked, &also, c), 3);
+  // A cell in a closed shell: every direction.
+  for (int z = -2; z <= 2; ++z)
+    for (int y = -2; y <= 2; ++y)
+      for (int x = -2; x <= 2; ++x)
+        if (std::max({std::abs(x), std::abs(y), std::abs(z)}) == 2) blocked.set(c + Index3(x, y, z), 1);
+  EXPECT_EQ(detail::lattice_enclosure(blocked, nullptr, c), 26);
 }
 
 }  // namespace
