@@ -27,10 +27,13 @@ viewpoints:
   coverage_target: 0.983
 planning:
   junction_radius_m: 1.5
+  # Measured 2026-12-17: 10 seam-polish neighbours, not 8, shorten the path 1223.9 -> 1207.4 m
+  # (issue 6 wants at most 1.05 x the global tour's 1154.2 m) for ~5 ms; 12: 1206.7 m, +45 ms.
+  polish_neighbours: 10
   refine_trials: 10000
   return_home: false   # the paper's paths are open
 trajectory:
-  # The flight time is a noisy function of this budget until ~2000 iterations (800 s, 1.6 s of
-  # optimisation). Measured 2026-12-17 on two coverage paths: 400 -> 831.5 / 839.9 s,
-  # 600 -> 831.3 / 830.2 s, 800 -> 905.3 / 830.9 s (a global stretch), 2000 -> 800.7 / 800.5 s.
+  # Measured 2026-12-17 on four coverage paths, flight time at 600 / 800 iterations:
+  # 820.9 / 815.0, 825.7 / 819.2, 829.6 / 820.9, 834.6 / 824.9 s (400: 837.3 s on the first).
+  # ~2000 iterations reach 800 s but take 1.6 s.
   max_iterations: 600

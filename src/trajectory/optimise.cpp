@@ -230,6 +230,16 @@ TrajectoryResult optimise_trajectory(const CoveragePath& path, const VoxelGrid& 
     int code = 0;
     for (std::size_t stage = 0; stage < kStages.size() && result.iterations < tc.max_iterations; ++stage) {
       Lbfgs state;
+      if (stage > 0 && !failed) {
+        // The soft stage leaves limits well over (on MBS its flight is 790 s, feasible 832 s), and
+        // the full weight then spent its first ~150 iterations slowing the whole flight down
+        // (to 900 s) before it could shorten it again. Stretched where a limit says no, the next
+        // stage starts feasible in time: MBS 839.9 -> 837.3 / 820.9 / 815.0 s at 400 / 600 / 800
+        // iterations, where it was 839.9 / 830.2 / 830.9 s; Pipe and Christ within 0.3 s.
+        cost.decode(x, durations, knots);
+        stretch_to_limits(knots, durations, config.limits, kFirstGuessDt, kFirstGuessRounds);
+        x = cost.encode(durations, knots);
+      }
       cost.set_penalty_scale(kStages[stage].scale);
       const int remaining = tc.max_iterations - result.iterations;
       const int budget = stage + 1 == kStages.size()
