@@ -33,7 +33,7 @@ planning:
   refine_trials: 10000
   return_home: false   # the paper's paths are open
 trajectory:
-  # Measured 2026-12-17 on four coverage paths, flight time at 600 / 800 iterations:
-  # 820.9 / 815.0, 825.7 / 819.2, 829.6 / 820.9, 834.6 / 824.9 s (400: 837.3 s on the first).
-  # ~2000 iterations reach 800 s but take 1.6 s.
+  # Measured 2026-12-17 on this preset's path, flight time at 400 / 500 / 600 / 700 / 800 / 1000 /
+  # 1200 / 2000 iterations: 835.0 / 830.4 / 825.7 / 822.1 / 819.2 / 822.0 / 811.9 / 825.3 s; on three
+  # other MBS paths 600 / 800 gave 820.9 / 815.0, 829.6 / 820.9, 834.6 / 824.9 s.
   max_iterations: 600

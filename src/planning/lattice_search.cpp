@@ -202,7 +202,7 @@ int lattice_enclosure(const VoxelGrid& blocked, const VoxelGrid* also_blocked, c
         if (dx == 0 && dy == 0 && dz == 0) continue;
         for (int k = 1; k <= kReach; ++k) {
           const Index3 q = c + k * Index3(dx, dy, dz);
-          if (!blocked.inside(q)) break;
+          if (!blocked.inside(q)) continue;  // free, and the ray may enter the grid further on
           const std::size_t i = blocked.linear(q);
           if (blocked.data()[i] != 0 || (also_blocked && also_blocked->data()[i] != 0)) {
             ++closed;
@@ -214,12 +214,14 @@ int lattice_enclosure(const VoxelGrid& blocked, const VoxelGrid* also_blocked, c
 }
 
 std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
-                                  const Index3& hi, const Index3& s, const Index3& g) {
+                                  const Index3& hi, const Index3& s, const Index3& g, bool* from_goal) {
   // A* toward an end in a pocket whose mouth faces away floods all the space in front of the
   // pocket before it finds the way round; from inside the pocket it leaves by the mouth and heads
   // straight for the other end. So the search starts at the more closed-in end (on MBS's
   // viewpoints, 0.42x the search time: 118 against 283 ms, where the cheaper direction was 116).
-  if (lattice_enclosure(blocked, also_blocked, g) > lattice_enclosure(blocked, also_blocked, s)) {
+  const bool reverse = lattice_enclosure(blocked, also_blocked, g) > lattice_enclosure(blocked, also_blocked, s);
+  if (from_goal) *from_goal = reverse;
+  if (reverse) {
     std::vector<Index3> back = search_from(blocked, also_blocked, lo, hi, g, s);
     std::reverse(back.begin(), back.end());
     return back;

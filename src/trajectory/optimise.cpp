@@ -18,8 +18,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The feasible first guess is checked on a coarser clock than the final result: it only has to be
-// close, the fallback after the optimiser is exact.
+// The feasible first guess, and the restart of each stage after the first, are checked on a
+// coarser clock than the final result: they only have to be close, the fallback after the
+// optimiser is exact.
 constexpr double kFirstGuessDt = 0.05;
 // The fallback's clock. Between samples 0.05 s apart the maxima of these smooth polynomials are
 // missed by far less than the 0.1 % the fallback accepts; the checks afterwards use check_dt_s.
@@ -231,14 +232,20 @@ TrajectoryResult optimise_trajectory(const CoveragePath& path, const VoxelGrid& 
     for (std::size_t stage = 0; stage < kStages.size() && result.iterations < tc.max_iterations; ++stage) {
       Lbfgs state;
       if (stage > 0 && !failed) {
-        // The soft stage leaves limits well over (on MBS its flight is 790 s, feasible 832 s), and
-        // the full weight then spent its first ~150 iterations slowing the whole flight down
-        // (to 900 s) before it could shorten it again. Stretched where a limit says no, the next
-        // stage starts feasible in time: MBS 839.9 -> 837.3 / 820.9 / 815.0 s at 400 / 600 / 800
-        // iterations, where it was 839.9 / 830.2 / 830.9 s; Pipe and Christ within 0.3 s.
-        cost.decode(x, durations, knots);
-        stretch_to_limits(knots, durations, config.limits, kFirstGuessDt, kFirstGuessRounds);
-        x = cost.encode(durations, knots);
+        // The soft stage leaves limits well over (on MBS a 790 s flight, 832 s once stretched).
+        // Started from there, the full weight would spend its first ~150 iterations slowing the
+        // whole flight down (to 900 s on MBS) before shortening it again; stretched where a limit
+        // says no, the stage starts feasible in time and shortens the flight from the start. MBS at
+        // 400 / 600 / 800 iterations: 839.9 / 830.2 / 830.9 -> 837.3 / 820.9 / 815.0 s; Pipe and
+        // Christ within 0.3 s.
+        try {
+          cost.decode(x, durations, knots);
+          stretch_to_limits(knots, durations, config.limits, kFirstGuessDt, kFirstGuessRounds);
+          x = cost.encode(durations, knots);
+        } catch (const Error&) {
+          failed = true;  // a degenerate system: the first guess below, as for a failed evaluation
+          break;
+        }
       }
       cost.set_penalty_scale(kStages[stage].scale);
       const int remaining = tc.max_iterations - result.iterations;

@@ -111,21 +111,21 @@ TEST(LatticeSearch, AStarFindsShortestPathsInRandomWorlds) {
     // The box: the grid and a rim of one cell (outside the grid is free).
     const Index3 lo = -Index3::Ones(), hi = dims;
     const double oracle = dijkstra(blocked, lo, hi, s, g);
-    const std::vector<Index3> one_way = detail::lattice_astar(blocked, nullptr, lo, hi, s, g);
-    const int closed_s = detail::lattice_enclosure(blocked, nullptr, s), closed_g = detail::lattice_enclosure(blocked, nullptr, g);
-    ++(closed_g > closed_s ? from_goal : from_start);
+    bool reversed = false;
+    const std::vector<Index3> path = detail::lattice_astar(blocked, nullptr, lo, hi, s, g, &reversed);
+    ++(reversed ? from_goal : from_start);
     if (!std::isfinite(oracle)) {
       ++none;
-      EXPECT_TRUE(one_way.empty()) << "world " << world;
+      EXPECT_TRUE(path.empty()) << "world " << world;
       continue;
     }
     ++found;
-    ASSERT_FALSE(one_way.empty()) << "world " << world;
-    EXPECT_EQ(one_way.front(), s);
-    EXPECT_EQ(one_way.back(), g);
-    for (std::size_t k = 1; k < one_way.size(); ++k)
-      ASSERT_TRUE(move_allowed(blocked, lo, hi, s, g, one_way[k - 1], one_way[k])) << "world " << world << " step " << k;
-    EXPECT_NEAR(path_length(one_way), oracle, 1e-3) << "world " << world;
+    ASSERT_FALSE(path.empty()) << "world " << world;
+    EXPECT_EQ(path.front(), s);
+    EXPECT_EQ(path.back(), g);
+    for (std::size_t k = 1; k < path.size(); ++k)
+      ASSERT_TRUE(move_allowed(blocked, lo, hi, s, g, path[k - 1], path[k])) << "world " << world << " step " << k;
+    EXPECT_NEAR(path_length(path), oracle, 1e-3) << "world " << world;
   }
   EXPECT_GT(found, 15);
   EXPECT_GT(none, 2);
@@ -145,6 +145,10 @@ TEST(LatticeSearch, EnclosureCountsTheDirectionsThatMeetABlockedCell) {
   VoxelGrid also(Aabb{Vec3::Zero(), Vec3(20.5, 20.5, 20.5)}, 1.0, 0.0);
   also.set(c + Index3(0, 0, -1), 1);
   EXPECT_EQ(detail::lattice_enclosure(blocked, &also, c), 3);
+  // Outside the grid (free), looking in: the ray along +x meets the cell 5 steps on.
+  VoxelGrid small(Aabb{Vec3::Zero(), Vec3(8.5, 8.5, 8.5)}, 1.0, 0.0);
+  small.set(Index3(2, 4, 4), 1);
+  EXPECT_EQ(detail::lattice_enclosure(small, nullptr, Index3(-3, 4, 4)), 1);
   // A cell in a closed shell: every direction.
   for (int z = -2; z <= 2; ++z)
     for (int y = -2; y <= 2; ++y)
