@@ -127,6 +127,7 @@ json trajectory_report(const TrajectoryResult& r, const PlannerConfig& config) {
       {"optimiser",
        {{"iterations", r.iterations},
         {"evaluations", r.evaluations},
+        {"restarts", r.restarts},
         {"status", r.optimiser_status},
         {"initial_cost", r.initial_cost},
         {"final_time_s", r.final_terms.time_s},

@@ -70,6 +70,14 @@ struct Lbfgs {
   }
 };
 
+// L-BFGS stopped by its line search, not by convergence or the budget.
+bool line_search_failed(int code) {
+  return code == LBFGSERR_ROUNDING_ERROR || code == LBFGSERR_MAXIMUMLINESEARCH || code == LBFGSERR_MINIMUMSTEP ||
+         code == LBFGSERR_MAXIMUMSTEP || code == LBFGSERR_INCORRECT_TMINMAX || code == LBFGSERR_WIDTHTOOSMALL ||
+         code == LBFGSERR_OUTOFINTERVAL;
+}
+constexpr int kRestarts = 4;  // per stage
+
 std::string status_text(int code) {
   switch (code) {
     case LBFGS_SUCCESS: return "converged";
@@ -256,6 +264,21 @@ TrajectoryResult optimise_trajectory(const CoveragePath& path, const VoxelGrid& 
       result.iterations += state.iterations;
       result.evaluations += state.evaluations;
       failed = failed || state.failed;
+      // A failed line search ends L-BFGS with budget left, usually misled by its curvature memory
+      // after the penalties changed under it (MBS: 788 of 1000 iterations; with other weights, at
+      // the first iteration of the full stage, 881 s where 818 s were in reach). Restarted from
+      // the point reached, with a fresh memory, while it still moves.
+      int used = state.iterations;
+      for (int restart = 0; restart < kRestarts && !failed && line_search_failed(code) && used < budget; ++restart) {
+        Lbfgs again;
+        code = run_lbfgs(cost, x, budget - used, kStages[stage].delta, again);
+        result.iterations += again.iterations;
+        result.evaluations += again.evaluations;
+        result.restarts += 1;
+        failed = failed || again.failed;
+        used += again.iterations;
+        if (again.iterations == 0) break;
+      }
     }
     result.optimiser_status = status_text(code);
     cost.evaluate(x, grad);

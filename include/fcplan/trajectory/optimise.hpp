@@ -34,6 +34,7 @@ struct TrajectoryResult {
 
   int iterations = 0;                   // L-BFGS iterations
   int evaluations = 0;                  // cost evaluations
+  int restarts = 0;                     // L-BFGS restarts after a failed line search
   std::string optimiser_status;         // liblbfgs's stopping reason
   double initial_cost = 0.0;
   CostTerms final_terms;                // of the optimiser's result, before any stretching
