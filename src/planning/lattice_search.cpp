@@ -138,9 +138,9 @@ struct SearchBox {
 
 constexpr std::uint8_t kNoMove = 0xff;
 
-// A* from s to g.
+// A* from s to g; empty, and `over_limit` set, after `pop_limit` cells when that is > 0.
 std::vector<Index3> search_from(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
-                                const Index3& hi, const Index3& s, const Index3& g) {
+                                const Index3& hi, const Index3& s, const Index3& g, long pop_limit, bool& over_limit) {
   const SearchBox box(blocked, also_blocked, lo, hi, s, g);
   const std::vector<Move>& all = moves();
   constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -154,11 +154,16 @@ std::vector<Index3> search_from(const VoxelGrid& blocked, const VoxelGrid* also_
   const std::size_t start = box.cell_of(s), goal = box.cell_of(g);
   cost[start] = 0.0f;
   open.push(open_entry(h_of(s), h_of(s), start));
+  long pops = 0;
   while (!open.empty()) {
     const Open top = open.top();
     open.pop();
     const std::size_t c = top.cell;
     if (from[c] != kNoMove && (from[c] & 0x80)) continue;
+    if (pop_limit > 0 && ++pops > pop_limit) {
+      over_limit = true;
+      return {};
+    }
     if (c == start && from[c] == kNoMove) from[c] = 0x80 | 0x7f;  // closed, no parent
     else from[c] |= 0x80;
     if (c == goal) break;
@@ -214,19 +219,21 @@ int lattice_enclosure(const VoxelGrid& blocked, const VoxelGrid* also_blocked, c
 }
 
 std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
-                                  const Index3& hi, const Index3& s, const Index3& g, bool* from_goal) {
+                                  const Index3& hi, const Index3& s, const Index3& g, bool* from_goal, long pop_limit,
+                                  bool* over_limit) {
+  bool over = false;
+  if (over_limit) *over_limit = false;
   // A* toward an end in a pocket whose mouth faces away floods all the space in front of the
   // pocket before it finds the way round; from inside the pocket it leaves by the mouth and heads
   // straight for the other end. So the search starts at the more closed-in end (on MBS's
   // viewpoints, 0.42x the search time: 118 against 283 ms, where the cheaper direction was 116).
   const bool reverse = lattice_enclosure(blocked, also_blocked, g) > lattice_enclosure(blocked, also_blocked, s);
   if (from_goal) *from_goal = reverse;
-  if (reverse) {
-    std::vector<Index3> back = search_from(blocked, also_blocked, lo, hi, g, s);
-    std::reverse(back.begin(), back.end());
-    return back;
-  }
-  return search_from(blocked, also_blocked, lo, hi, s, g);
+  std::vector<Index3> path = reverse ? search_from(blocked, also_blocked, lo, hi, g, s, pop_limit, over)
+                                     : search_from(blocked, also_blocked, lo, hi, s, g, pop_limit, over);
+  if (reverse) std::reverse(path.begin(), path.end());
+  if (over_limit) *over_limit = over;
+  return path;
 }
 
 }  // namespace fcplan::detail

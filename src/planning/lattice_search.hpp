@@ -12,9 +12,11 @@ namespace fcplan::detail {
 // the grid are free; s and g are entered even when blocked). A diagonal move needs every cell of
 // the box it spans free, so the segment between two consecutive centres crosses free cells only.
 // Empty when there is no such path. The search runs from the end that is more closed in (below);
-// `from_goal`, when given, tells whether it ran from g.
+// `from_goal`, when given, tells whether it ran from g. With `pop_limit` > 0 it gives up after
+// that many cells, returns empty and sets `*over_limit` (given then).
 std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
-                                  const Index3& hi, const Index3& s, const Index3& g, bool* from_goal = nullptr);
+                                  const Index3& hi, const Index3& s, const Index3& g, bool* from_goal = nullptr,
+                                  long pop_limit = 0, bool* over_limit = nullptr);
 
 // How many of the 26 lattice directions from c meet a cell that `blocked` or `also_blocked` marks
 // within 8 cells (outside the grid is free, and c may lie outside it): how closed in c is.

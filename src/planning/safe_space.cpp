@@ -164,10 +164,33 @@ std::vector<Index3> SafeSpace::lattice_path(const VoxelGrid& lattice, const Voxe
     Index3 lo = (s.cwiseMin(g) - Index3::Constant(margin)).cwiseMax(full_lo);
     Index3 hi = (s.cwiseMax(g) + Index3::Constant(margin)).cwiseMin(full_hi);
     if (attempt == 2) lo = full_lo, hi = full_hi;
-    cells = detail::lattice_astar(lattice, also, lo, hi, s, g);
+    // A search that runs long may be exhausting the free space around one end while the other
+    // end sits in a pocket of its own: then the lattice's free components (labelled once, a few
+    // ms) say so at once, and no window can succeed. Else the search runs again without the
+    // limit, so the path is the one it would have found (on one MBS viewpoint set, five failing
+    // coarse searches took 187 ms, 96 ms the first).
+    bool over = false;
+    cells = detail::lattice_astar(lattice, also, lo, hi, s, g, nullptr, kPopsBeforeLabelling, &over);
+    if (over) {
+      long_searches_.fetch_add(1, std::memory_order_relaxed);
+      if (separated_on(lattice, s, g)) return {};
+      cells = detail::lattice_astar(lattice, also, lo, hi, s, g);
+    }
     if (lo == full_lo && hi == full_hi) break;
   }
   return cells;
+}
+
+bool SafeSpace::separated_on(const VoxelGrid& lattice, const Index3& s, const Index3& g) const {
+  if (&lattice == &coarse_) {
+    std::call_once(coarse_labelled_, [this] {
+      label_free_cells(coarse_, nullptr, coarse_component_);
+      have_coarse_components_.store(true, std::memory_order_release);
+    });
+    return coarse_separated(s, g);
+  }
+  std::call_once(labelled_, [this] { label_components(); });
+  return separated(s, g);
 }
 
 std::optional<std::vector<Vec3>> SafeSpace::mend(const Vec3& a, const std::vector<Vec3>& coarse, const Vec3& b) const {
@@ -205,11 +228,7 @@ std::optional<std::vector<Vec3>> SafeSpace::astar(const Vec3& a, const Vec3& b) 
     if (cs != cg && !(have_coarse_components_.load(std::memory_order_acquire) && coarse_separated(cs, cg))) {
       std::vector<Vec3> path;
       for (const Index3& c : lattice_path(coarse_, nullptr, cs, cg, 3)) path.push_back(coarse_.centre_of(c));
-      if (path.empty())
-        std::call_once(coarse_labelled_, [this] {
-          label_free_cells(coarse_, nullptr, coarse_component_);
-          have_coarse_components_.store(true, std::memory_order_release);
-        });
+      if (path.empty()) separated_on(coarse_, cs, cg);  // labels the coarse components
       if (!path.empty() && polyline_free(a, path, b)) return std::vector<Vec3>(path.begin() + 1, path.end() - 1);
       if (!path.empty()) {
         std::optional<std::vector<Vec3>> mended = mend(a, path, b);
@@ -219,7 +238,7 @@ std::optional<std::vector<Vec3>> SafeSpace::astar(const Vec3& a, const Vec3& b) 
   }
   const std::vector<Index3> cells = lattice_path(inflated_, internal_, s, g, 3);
   if (cells.empty()) {
-    std::call_once(labelled_, [this] { label_components(); });
+    separated_on(inflated_, s, g);  // labels the map's components
     return std::nullopt;
   }
   // Every centre, the end voxels' too: a -> its voxel's centre stays in that voxel, and lattice

@@ -165,5 +165,61 @@ TEST(SafeSpace, CoarseComponentsNeverChangeALeg) {
   EXPECT_GT(compared, 0);
 }
 
+// A search that runs past SafeSpace::kPopsBeforeLabelling cells asks the free components: when the
+// ends are separated it stops there (unreachable, as the whole search would say); when they are
+// not, it runs to the end and the leg is found. 48 x 48 x 24 m of free space at 0.4 m.
+TEST(SafeSpace, LongSearchesAskTheComponentsAndKeepTheirAnswer) {
+  const auto world = [] {
+    VoxelMap map;
+    map.inflated = VoxelGrid(Aabb{Vec3::Zero(), Vec3(47.9, 47.9, 23.9)}, 0.4, 0.0);
+    return map;
+  };
+  const auto shell = [](VoxelGrid& grid, const Index3& c, const Index3* hole) {
+    for (int z = -3; z <= 3; ++z)
+      for (int y = -3; y <= 3; ++y)
+        for (int x = -3; x <= 3; ++x)
+          if (std::max({std::abs(x), std::abs(y), std::abs(z)}) == 3 && !(hole && Index3(x, y, z) == *hole))
+            grid.set(c + Index3(x, y, z), 1);
+  };
+  const Index3 s(30, 60, 30), g(90, 60, 30);
+  {
+    // s in a cup whose one-voxel mouth lies off all 26 lattice directions (so it looks as closed in
+    // as g, sealed in a shell, and the search starts at s and floods the world through the mouth).
+    VoxelMap map = world();
+    const Index3 mouth(3, 1, 2);
+    shell(map.inflated, s, &mouth);
+    shell(map.inflated, g, nullptr);
+    const SafeSpace space(map);
+    const Leg leg = space.detour(map.inflated.centre_of(s), map.inflated.centre_of(g));
+    EXPECT_FALSE(leg.reachable);
+    EXPECT_GE(space.long_searches(), 1);
+  }
+  {
+    // A closed room (outside the grid all is free, so the walls keep the search inside) split by a
+    // wall whose only hole is in a far corner: the search floods s's half first.
+    VoxelMap map = world();
+    const Index3& d = map.inflated.dims();
+    for (int z = 0; z < d.z(); ++z)
+      for (int y = 0; y < d.y(); ++y)
+        for (int x = 0; x < d.x(); ++x) {
+          const bool outer = x == 0 || y == 0 || z == 0 || x == d.x() - 1 || y == d.y() - 1 || z == d.z() - 1;
+          const bool split = x == 60 && !(y >= 110 && y < 114 && z >= 50 && z < 54);
+          if (outer || split) map.inflated.set(Index3(x, y, z), 1);
+        }
+    const SafeSpace space(map);
+    const Vec3 a = map.inflated.centre_of(s), b = map.inflated.centre_of(g);
+    const Leg leg = space.detour(a, b);
+    ASSERT_TRUE(leg.reachable);
+    EXPECT_GE(space.long_searches(), 1);
+    std::vector<Vec3> pts{a};
+    pts.insert(pts.end(), leg.via.begin(), leg.via.end());
+    pts.push_back(b);
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) EXPECT_TRUE(space.segment_free(pts[i], pts[i + 1])) << i;
+    // Through the hole: at least from s to the hole's centre and on to g.
+    const Vec3 hole = map.inflated.centre_of(Index3(60, 112, 52));
+    EXPECT_GE(leg.length_m, (hole - a).norm() + (b - hole).norm() - 2.0);
+  }
+}
+
 }  // namespace
 }  // namespace fcplan

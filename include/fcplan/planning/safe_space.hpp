@@ -47,9 +47,12 @@ class SafeSpace {
   // in growing windows around the two ends, then in the whole domain (the grid and the ends), and
   // returns the shortest path of the first box that has one.
   Leg detour(const Vec3& a, const Vec3& b) const;
-  // Whether a coarse search has failed and labelled the coarse lattice's free components: from
-  // then on, pairs whose ends lie in different ones skip the coarse search (it could only fail).
+  // Whether a coarse search has failed or run long and labelled the coarse lattice's free
+  // components: from then on, pairs whose ends lie in different ones skip the coarse search (it
+  // could only fail).
   bool coarse_components_labelled() const { return have_coarse_components_.load(std::memory_order_acquire); }
+  // How many searches ran past kPopsBeforeLabelling cells (and asked the components).
+  int long_searches() const { return long_searches_.load(std::memory_order_relaxed); }
 
  private:
   // The points strictly between a and b of a lattice path from a's voxel to b's voxel, such that
@@ -68,13 +71,18 @@ class SafeSpace {
   // Whether every segment of the polyline a, inner centres, b crosses free voxels only.
   bool polyline_free(const Vec3& a, const std::vector<Vec3>& centres, const Vec3& b) const;
   // Free space falls into components (6-connected; everything outside the grid is one of them).
-  // They are labelled on the first search that fails, so that later pairs with ends in different
-  // components fail at once instead of searching the whole domain again.
+  // They are labelled on the first search that fails or runs long, so that pairs with ends in
+  // different components fail at once instead of searching the whole domain.
   void label_components() const;
   // Whether no path can join cells s and g on the map's (coarse) lattice: their components, or
   // those of a blocked end's free face neighbours, differ.
   bool separated(const Index3& s, const Index3& g) const;
   bool coarse_separated(const Index3& s, const Index3& g) const;
+  // The same on `lattice` (the map's inflated grid or coarse_), labelling its components first if
+  // no search has yet.
+  bool separated_on(const VoxelGrid& lattice, const Index3& s, const Index3& g) const;
+  // Cells a search visits before it asks whether its ends are separated at all.
+  static constexpr long kPopsBeforeLabelling = 32768;
 
   const VoxelGrid& inflated_;
   VoxelGrid resampled_;                 // the internal grid on the inflated grid's lattice, if needed
@@ -89,6 +97,7 @@ class SafeSpace {
   mutable std::once_flag labelled_;
   mutable std::atomic<bool> have_components_{false};
   mutable LargeVector<std::int32_t> component_;  // per voxel; -1 blocked; 0 the outer component
+  mutable std::atomic<int> long_searches_{0};
 };
 
 }  // namespace fcplan
