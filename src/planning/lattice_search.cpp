@@ -221,14 +221,13 @@ int lattice_enclosure(const VoxelGrid& blocked, const VoxelGrid* also_blocked, c
 std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
                                   const Index3& hi, const Index3& s, const Index3& g, bool* from_goal, long pop_limit,
                                   bool* over_limit) {
-  bool over = false;
-  if (over_limit) *over_limit = false;
   // A* toward an end in a pocket whose mouth faces away floods all the space in front of the
   // pocket before it finds the way round; from inside the pocket it leaves by the mouth and heads
   // straight for the other end. So the search starts at the more closed-in end (on MBS's
   // viewpoints, 0.42x the search time: 118 against 283 ms, where the cheaper direction was 116).
   const bool reverse = lattice_enclosure(blocked, also_blocked, g) > lattice_enclosure(blocked, also_blocked, s);
   if (from_goal) *from_goal = reverse;
+  bool over = false;
   std::vector<Index3> path = reverse ? search_from(blocked, also_blocked, lo, hi, g, s, pop_limit, over)
                                      : search_from(blocked, also_blocked, lo, hi, s, g, pop_limit, over);
   if (reverse) std::reverse(path.begin(), path.end());

@@ -264,10 +264,9 @@ TrajectoryResult optimise_trajectory(const CoveragePath& path, const VoxelGrid& 
       result.iterations += state.iterations;
       result.evaluations += state.evaluations;
       failed = failed || state.failed;
-      // A failed line search ends L-BFGS with budget left, usually misled by its curvature memory
-      // after the penalties changed under it (MBS: 788 of 1000 iterations; with other weights, at
-      // the first iteration of the full stage, 881 s where 818 s were in reach). Restarted from
-      // the point reached, with a fresh memory, while it still moves.
+      // A failed line search ends L-BFGS with budget left (MBS at 1000 / 1500 iterations stopped
+      // after 788 / 908: 822.0 / 818.9 s). Restarted from the point reached, with a fresh curvature
+      // memory, while it still moves: all iterations, 818.3 / 808.5 s.
       int used = state.iterations;
       for (int restart = 0; restart < kRestarts && !failed && line_search_failed(code) && used < budget; ++restart) {
         Lbfgs again;
