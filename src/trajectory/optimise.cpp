@@ -238,7 +238,6 @@ TrajectoryResult optimise_trajectory(const CoveragePath& path, const VoxelGrid& 
     bool failed = false;
     int code = 0;
     for (std::size_t stage = 0; stage < kStages.size() && result.iterations < tc.max_iterations; ++stage) {
-      Lbfgs state;
       if (stage > 0 && !failed) {
         // The soft stage leaves limits well over (on MBS a 790 s flight, 832 s once stretched).
         // Started from there, the full weight would spend its first ~150 iterations slowing the
@@ -260,23 +259,18 @@ TrajectoryResult optimise_trajectory(const CoveragePath& path, const VoxelGrid& 
       const int budget = stage + 1 == kStages.size()
                              ? remaining
                              : std::min(remaining, std::max(1, static_cast<int>(kStages[stage].share * tc.max_iterations)));
-      code = run_lbfgs(cost, x, budget, kStages[stage].delta, state);
-      result.iterations += state.iterations;
-      result.evaluations += state.evaluations;
-      failed = failed || state.failed;
       // A failed line search ends L-BFGS with budget left (MBS at 1000 / 1500 iterations stopped
-      // after 788 / 908: 822.0 / 818.9 s). Restarted from the point reached, with a fresh curvature
-      // memory, while it still moves: all iterations, 818.3 / 808.5 s.
-      int used = state.iterations;
-      for (int restart = 0; restart < kRestarts && !failed && line_search_failed(code) && used < budget; ++restart) {
-        Lbfgs again;
-        code = run_lbfgs(cost, x, budget - used, kStages[stage].delta, again);
-        result.iterations += again.iterations;
-        result.evaluations += again.evaluations;
-        result.restarts += 1;
-        failed = failed || again.failed;
-        used += again.iterations;
-        if (again.iterations == 0) break;
+      // after 788 / 908: 822.0 / 818.9 s). It restarts from the point reached, with a fresh
+      // curvature memory, while it still moves: all iterations, 818.3 / 808.5 s.
+      for (int used = 0, attempt = 0; used < budget; ++attempt) {
+        Lbfgs state;
+        code = run_lbfgs(cost, x, budget - used, kStages[stage].delta, state);
+        result.iterations += state.iterations;
+        result.evaluations += state.evaluations;
+        result.restarts += attempt > 0 ? 1 : 0;
+        failed = failed || state.failed;
+        used += state.iterations;
+        if (failed || !line_search_failed(code) || attempt == kRestarts || (attempt > 0 && state.iterations == 0)) break;
       }
     }
     result.optimiser_status = status_text(code);
