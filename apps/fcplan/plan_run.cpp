@@ -184,6 +184,8 @@ int run_and_write(PlanRequest& rq) {
                      {"viewpoints", st.viewpoints},
                      {"covered_points", st.covered_points},
                      {"poses_evaluated", st.poses_evaluated},
+                     {"lines_of_sight", st.lines_of_sight},
+                     {"evaluations_stopped_early", st.stopped_early},
                      {"time_ms", st.time_ms}});
   report["viewpoint_steps"] = steps;
   report["unseen"] = {{"occluded", vr.unseen_occluded}, {"gimbal", vr.unseen_gimbal}, {"internal", vr.unseen_internal}};

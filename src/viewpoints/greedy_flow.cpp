@@ -59,12 +59,16 @@ void Generator::run_greedy(ViewpointResult& out) {
   const std::uint64_t target =
       target_share >= 1.0 ? ~std::uint64_t{0}
                           : static_cast<std::uint64_t>(std::ceil(target_share * static_cast<double>(units_.point_count())));
-  int evaluations = 0, refreshes = 0;
+  int evaluations = 0, refreshes = 0, stopped = 0;
+  long long walks = 0;
   auto step = [&](const std::string& name, Clock::time_point since) {
     out.steps.push_back({name, static_cast<int>(cover.picks().size()), cover.covered_points(),
-                         cover.evaluations() - evaluations, cover.bound_refreshes() - refreshes, ms_since(since)});
+                         cover.evaluations() - evaluations, cover.bound_refreshes() - refreshes, ms_since(since),
+                         cover.walks() - walks, cover.stopped_early() - stopped});
     evaluations = cover.evaluations();
     refreshes = cover.bound_refreshes();
+    walks = cover.walks();
+    stopped = cover.stopped_early();
   };
   t = Clock::now();
   // Densify where it is needed: when the cover reaches each share, poses for seeds twice as close

@@ -55,7 +55,8 @@ void LazyCover::push(int i, std::uint64_t value) {
 void LazyCover::add(const std::vector<Pose>& poses, const std::vector<int>& subspaces) {
   const std::size_t first = pool_.size();
   for (std::size_t k = 0; k < poses.size(); ++k) pool_.push_back({poses[k], subspaces[k], {}});
-  evaluated_.resize(pool_.size(), 0);
+  state_.resize(pool_.size(), kBounded);
+  pending_.resize(pool_.size());
   stamp_.resize(pool_.size(), 0);
   key_.resize(pool_.size(), 0);
   picked_.resize(pool_.size(), 0);
@@ -90,9 +91,88 @@ void LazyCover::pick(int i) {
   credited_.push_back(std::move(credit));
 }
 
+std::uint64_t LazyCover::partial_bound(int i) const {
+  std::uint64_t b = gain(i);
+  for (std::uint32_t u : pending_[i])
+    if (!covered_[u]) b += units_.weight(u);
+  return b;
+}
+
+namespace {
+
+// Walks per group of an evaluation that may stop early: measured on the three scenes, 16 spares the
+// most time (8 and 24 to 96 spare fewer walks or split less well between the cores).
+constexpr std::size_t kWalkGroup = 16;
+
+}  // namespace
+
+// Farthest first, in 16 bands of squared distance: far units are the likeliest to be hidden (more
+// of the structure lies between), and each hidden one lowers the bound, so a loser is found out
+// sooner. A counting sort; within a band the units keep their order.
+void LazyCover::order_walks(const Pose& pose, UnitSet& units) const {
+  constexpr int kBands = 16;
+  const double range = visibility_.camera().max_range();
+  const double scale = kBands / (range * range);
+  std::vector<std::uint8_t> band(units.size());
+  int start[kBands + 1] = {};
+  for (std::size_t k = 0; k < units.size(); ++k) {
+    const double d2 = (visibility_.rep_point(units[k]) - pose.position).squaredNorm();
+    band[k] = static_cast<std::uint8_t>(kBands - 1 - std::min(kBands - 1, static_cast<int>(d2 * scale)));
+    ++start[band[k] + 1];
+  }
+  for (int b = 0; b < kBands; ++b) start[b + 1] += start[b];
+  UnitSet out(units.size());
+  for (std::size_t k = 0; k < units.size(); ++k) out[start[band[k]]++] = units[k];
+  units.swap(out);
+}
+
+std::uint64_t LazyCover::evaluate(int i, std::uint64_t threshold, long long& walks) {
+  Candidate& c = pool_[i];
+  UnitSet& pending = pending_[i];
+  std::uint64_t seen = 0, rest = 0;
+  if (state_[i] == kBounded) {
+    pending = visibility_.units_in_view(c.pose, &covered_);
+    order_walks(c.pose, pending);
+  } else {
+    std::erase_if(pending, [&](std::uint32_t u) { return covered_[u] != 0; });
+    seen = gain(i);
+  }
+  for (std::uint32_t u : pending) rest += units_.weight(u);
+  // Groups of walks, the bound tested after each; with no best known yet nothing can stop it.
+  const std::size_t group = threshold > 0 ? kWalkGroup : pending.size();
+  std::vector<char> clear;
+  std::size_t done = 0;
+  while (done < pending.size()) {
+    const std::size_t n = std::min(group, pending.size() - done);
+    clear.resize(n);
+    visibility_.lines_of_sight(c.pose.position, pending.data() + done, n, clear.data());
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t u = pending[done + k];
+      rest -= units_.weight(u);
+      if (clear[k]) {
+        c.seen.push_back(u);
+        seen += units_.weight(u);
+      }
+    }
+    done += n;
+    walks += static_cast<long long>(n);
+    if (seen + rest < threshold) break;
+  }
+  pending.erase(pending.begin(), pending.begin() + static_cast<long>(done));
+  if (pending.empty()) {
+    state_[i] = kExact;
+    UnitSet().swap(pending);
+    std::sort(c.seen.begin(), c.seen.end());
+  } else {
+    state_[i] = kPartial;
+  }
+  return seen + rest;
+}
+
 void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
-  std::vector<int> batch, fresh_exact;
+  std::vector<int> batch, refresh, fresh;
   std::vector<std::uint64_t> value;
+  std::vector<long long> walked;
   int best = -1;  // the best candidate with a fresh exact gain known since the last pick
   std::uint64_t best_gain = 0;
   auto consider = [&](int i, std::uint64_t g) {
@@ -101,13 +181,24 @@ void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
       best_gain = g;
     }
   };
+  // One task per entry (simple partitioner): entries cost from a microsecond (a refresh) to a
+  // tenth of a millisecond (an evaluation), and chunks of them leave a core idle.
+  const auto each = [](std::size_t n, const auto& work) {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, n, 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t k = r.begin(); k != r.end(); ++k) work(k);
+        },
+        tbb::simple_partitioner());
+  };
   while (!heap_.empty() && covered_points_ < stop_points) {
     const Key top = heap_.top();
     if (picked_[top.index]) {
       heap_.pop();
       continue;
     }
-    if (stamp_[top.index] == picks_.size() && evaluated_[top.index]) consider(top.index, top.value);
+    const bool top_fresh = stamp_[top.index] == picks_.size();
+    if (top_fresh && state_[top.index] == kExact) consider(top.index, top.value);
     // No key (an upper bound) beats the best known gain by more than the tolerance: take it.
     if (best >= 0 && static_cast<double>(best_gain) >= (1.0 - tolerance_) * static_cast<double>(top.value)) {
       if (best_gain < min_gain) break;
@@ -123,47 +214,42 @@ void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
         heap_.pop();
         continue;
       }
-      if (t.value < min_gain || (stamp_[t.index] == picks_.size() && evaluated_[t.index])) break;
+      if (t.value < min_gain || (stamp_[t.index] == picks_.size() && state_[t.index] == kExact)) break;
       heap_.pop();
       batch.push_back(t.index);
     }
     if (batch.empty()) break;  // the top is under min_gain
-    // Stale exact gains are refreshed from their sets; stale bounds are re-bounded; fresh bounds
-    // at the top earn an exact evaluation over the units still uncovered.
-    value.assign(batch.size(), 0);
-    std::vector<char> evaluate(batch.size(), 0);
-    for (std::size_t k = 0; k < batch.size(); ++k)
-      evaluate[k] = !evaluated_[batch[k]] && stamp_[batch[k]] == picks_.size();
-    // One task per entry (simple partitioner): entries cost from a microsecond (a refresh) to a
-    // tenth of a millisecond (an evaluation), and chunks of them leave a core idle.
-    const auto work = [&](std::size_t k) {
-      const int i = batch[k];
-      if (evaluated_[i]) {
-        value[k] = gain(i);
-      } else if (evaluate[k]) {
-        pool_[i].seen = visibility_.visible_units(pool_[i].pose, &covered_);
-        std::uint64_t g = 0;
-        for (std::uint32_t u : pool_[i].seen) g += units_.weight(u);
-        value[k] = g;
-      } else {
-        value[k] = refreshed_bound(i);
-      }
-    };
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, batch.size(), 1),
-        [&](const tbb::blocked_range<std::size_t>& r) {
-          for (std::size_t k = r.begin(); k != r.end(); ++k) work(k);
-        },
-        tbb::simple_partitioner());
-    for (std::size_t k = 0; k < batch.size(); ++k) {
-      if (evaluate[k]) {
-        evaluated_[batch[k]] = 1;
-        ++evaluations_;
-      } else if (!evaluated_[batch[k]]) {
-        ++refreshes_;
-      }
-      push(batch[k], value[k]);
-      if (evaluated_[batch[k]] && value[k] > 0) consider(batch[k], value[k]);
+    // First the stale keys: exact gains refreshed from their sets, bounds re-bounded. Then the
+    // fresh bounds at the top earn an evaluation over the units still uncovered, which may stop
+    // as soon as it cannot beat the best exact gain known after the refreshes.
+    refresh.clear();
+    fresh.clear();
+    for (int i : batch) (stamp_[i] == picks_.size() ? fresh : refresh).push_back(i);
+    value.assign(refresh.size(), 0);
+    each(refresh.size(), [&](std::size_t k) {
+      const int i = refresh[k];
+      value[k] = state_[i] == kExact ? gain(i) : state_[i] == kPartial ? partial_bound(i) : refreshed_bound(i);
+    });
+    for (std::size_t k = 0; k < refresh.size(); ++k) {
+      const int i = refresh[k];
+      if (state_[i] != kExact) ++refreshes_;
+      push(i, value[k]);
+      if (state_[i] == kExact && value[k] > 0) consider(i, value[k]);
+    }
+    const std::uint64_t threshold = best >= 0 ? best_gain : 0;
+    value.assign(fresh.size(), 0);
+    walked.assign(fresh.size(), 0);
+    for (int i : fresh) evaluations_ += state_[i] == kBounded;
+    each(fresh.size(), [&](std::size_t k) {
+      const int i = fresh[k];
+      value[k] = evaluate(i, threshold, walked[k]);
+    });
+    for (std::size_t k = 0; k < fresh.size(); ++k) {
+      const int i = fresh[k];
+      walks_ += walked[k];
+      if (state_[i] == kPartial) ++stopped_early_;
+      push(i, value[k]);
+      if (state_[i] == kExact && value[k] > 0) consider(i, value[k]);
     }
   }
 }

@@ -153,29 +153,36 @@ void VisibilityModel::for_units_in_frustum(const CameraFrame& f, const Vec3& eye
   });
 }
 
-UnitSet VisibilityModel::visible_units(const Pose& pose, const std::vector<char>* skip) const {
-  const CameraFrame f = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
-  UnitSet seen;
-  for_units_in_frustum(f, pose.position, skip, [&](std::uint32_t u) { seen.push_back(u); });
-  // The line-of-sight walks, split into chunks that other cores may take: a batch of the greedy
-  // cover often holds one or two evaluations among cheap bound refreshes, and one core would wait
-  // for the other's walks. Each unit's answer lands in its own slot, so the set does not depend
-  // on how the chunks are shared out.
-  const auto clear = [&](std::uint32_t u) {
-    return line_of_sight_bidirectional(occlusion_, pose.position, points_[units_.rep(u)]);
+UnitSet VisibilityModel::units_in_view(const Pose& pose, const std::vector<char>* skip) const {
+  UnitSet in_view;
+  for_units_in_frustum(CameraFrame::of(pose.pitch_rad, pose.yaw_rad), pose.position, skip,
+                       [&](std::uint32_t u) { in_view.push_back(u); });
+  return in_view;
+}
+
+void VisibilityModel::lines_of_sight(const Vec3& eye, const std::uint32_t* units, std::size_t n, char* clear) const {
+  const auto walk = [&](std::size_t k) {
+    clear[k] = line_of_sight_bidirectional(occlusion_, eye, points_[units_.rep(units[k])]) ? 1 : 0;
   };
+  // Split into chunks that the other core may take: a batch of the greedy cover often holds one or
+  // two evaluations among cheap bound refreshes, and one core would wait for the other's walks.
   constexpr std::size_t kChunk = 48;
-  if (seen.size() <= 2 * kChunk) {
-    std::erase_if(seen, [&](std::uint32_t u) { return !clear(u); });
-    return seen;
+  if (n <= 2 * kChunk) {
+    for (std::size_t k = 0; k < n; ++k) walk(k);
+    return;
   }
-  std::vector<char> keep(seen.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seen.size(), kChunk), [&](const auto& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k) keep[k] = clear(seen[k]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kChunk), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) walk(k);
   });
+}
+
+UnitSet VisibilityModel::visible_units(const Pose& pose, const std::vector<char>* skip) const {
+  UnitSet seen = units_in_view(pose, skip);
+  std::vector<char> clear(seen.size());
+  lines_of_sight(pose.position, seen.data(), seen.size(), clear.data());
   std::size_t n = 0;
   for (std::size_t k = 0; k < seen.size(); ++k)
-    if (keep[k]) seen[n++] = seen[k];
+    if (clear[k]) seen[n++] = seen[k];
   seen.resize(n);
   return seen;
 }

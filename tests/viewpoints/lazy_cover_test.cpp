@@ -191,6 +191,13 @@ TEST(LazyCover, EachPickHasTheLargestExactGainOfItsTurn) {
     const std::vector<std::uint64_t> g = exact_gains(seen, poses.size(), units, covered);
     EXPECT_LT(*std::max_element(g.begin(), g.end()), min_gain) << "batch " << batch;
     EXPECT_EQ(cover.covered_points(), points);
+    // Evaluations did stop early, and the picks above are still the greedy's: a stopped
+    // evaluation keeps an upper bound as its key (lowering that key, or leaving the walks still
+    // to do out of it, fails them). And they spared walks.
+    EXPECT_GT(cover.stopped_early(), 10) << "batch " << batch;
+    long long full = 0;
+    for (std::size_t i = 0; i < poses.size(); ++i) full += static_cast<long long>(visibility.units_in_view(poses[i]).size());
+    EXPECT_LT(cover.walks(), full) << "batch " << batch;
   }
 }
 

@@ -3,11 +3,19 @@
 // upper bound of what it adds (the uncovered points in its frustum and range, occlusion not
 // tested, cheap); once evaluated, its exact gain. Keys only fall as coverage grows, so a candidate
 // whose key is fresh and tops every other key is the true best (with a tolerance: within that share
-// of the best). Exact evaluations test only the
-// units still uncovered, which is all any later gain can use.
+// of the best). Exact evaluations test only the units still uncovered, which is all any later gain
+// can use.
 //
-// Work is done in batches of a fixed size from the top of the heap, in parallel (oneTBB); batch
-// composition depends only on the heap, so results never depend on the thread count.
+// An evaluation walks the lines of sight in groups of 16, farthest units first, and stops early
+// once the candidate cannot be the best of its turn: what it has seen plus all it has still to
+// walk is below the best exact gain known when its batch began. It keeps that sum as its key (an
+// upper bound, so the greedy's choices stay exact) and the walks still to do, which it resumes only
+// if it comes back to the top. Most candidates evaluated are never picked, so many of their walks
+// are never made (MBS: 1.5 M walks per run before, 0.83 M with early stops).
+//
+// Work is done in batches of a fixed size from the top of the heap, in parallel (oneTBB): first
+// the stale keys of the batch, then its evaluations. Batch composition and the early stops depend
+// only on the heap, so results never depend on the thread count.
 #pragma once
 
 #include <cstdint>
@@ -44,6 +52,10 @@ class LazyCover {
   std::uint64_t covered_points() const { return covered_points_; }
   int evaluations() const { return evaluations_; }
   int bound_refreshes() const { return refreshes_; }
+  // Evaluations stopped early (a candidate resumed and stopped again counts again), and the lines
+  // of sight walked in all.
+  int stopped_early() const { return stopped_early_; }
+  long long walks() const { return walks_; }
 
  private:
   struct Key {
@@ -51,7 +63,17 @@ class LazyCover {
     int index;
     bool operator<(const Key& o) const { return value != o.value ? value < o.value : index > o.index; }
   };
+  // How far a candidate's visible set is known: not at all (its key bounds the frustum), in part
+  // (`seen` holds what the walks so far found; `pending_` the units still to walk), or wholly.
+  enum State : char { kBounded = 0, kPartial = 1, kExact = 2 };
   std::uint64_t gain(int i) const;
+  // gain(i) plus the uncovered points of the units candidate i has still to walk.
+  std::uint64_t partial_bound(int i) const;
+  // Walks candidate i's lines of sight (resuming where it stopped) until it is complete or its
+  // bound falls below `threshold`; returns its exact gain or that bound.
+  std::uint64_t evaluate(int i, std::uint64_t threshold, long long& walks);
+  // The order in which an evaluation walks the units in view.
+  void order_walks(const Pose& pose, UnitSet& units) const;
   // The bound of unevaluated candidate i now: its stored bound less the in-view points of the
   // units covered since it was computed (picks' credits, culled by their boxes), or a full
   // recount when many units were covered since.
@@ -64,7 +86,8 @@ class LazyCover {
   double tolerance_;
   int batch_;
   std::vector<Candidate> pool_;
-  std::vector<char> evaluated_;
+  std::vector<State> state_;
+  std::vector<UnitSet> pending_;  // per candidate in part evaluated: the units still to walk
   std::vector<char> picked_;
   std::vector<std::size_t> stamp_;  // picks made when the key was computed
   std::vector<std::uint64_t> key_;  // the key pushed last
@@ -78,7 +101,8 @@ class LazyCover {
   std::vector<double> uncovered_weight_;  // per unit: its points, 0 once covered
   WeightedPoints credit_points_;          // the credited units of every pick, pick by pick
   std::uint64_t covered_points_ = 0;
-  int evaluations_ = 0, refreshes_ = 0;
+  int evaluations_ = 0, refreshes_ = 0, stopped_early_ = 0;
+  long long walks_ = 0;
 };
 
 }  // namespace fcplan

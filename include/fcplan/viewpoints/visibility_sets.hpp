@@ -71,6 +71,13 @@ class VisibilityModel {
   // The units seen from `pose`, ascending; with `skip`, units u with skip[u] set are left out
   // (not tested at all: the cost of a query falls with what is already covered).
   UnitSet visible_units(const Pose& pose, const std::vector<char>* skip = nullptr) const;
+  // The units in the frustum and range of `pose` (occlusion not tested), ascending, less those
+  // marked in `skip`: the units visible_units walks a line of sight to.
+  UnitSet units_in_view(const Pose& pose, const std::vector<char>* skip = nullptr) const;
+  // Per unit units[k], k < n: whether the segment from `eye` to its representative point is clear
+  // of occluders (clear[k] = 1), the occlusion test of visible_units. Long lists are split among
+  // the cores; each answer has its own slot, so the result does not depend on the thread count.
+  void lines_of_sight(const Vec3& eye, const std::uint32_t* units, std::size_t n, char* clear) const;
   // An upper bound of what `pose` can add: the sum over the units in its frustum and range
   // (occlusion not tested) of `weights` (per unit; a covered unit's is 0).
   std::uint64_t frustum_weight(const Pose& pose, const std::vector<double>& weights) const;
