@@ -19,6 +19,12 @@ constexpr int kPolishPasses = 50;  // seam polishing stops earlier when a pass f
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
+// The automatic kick budget of the planner's tours is the solver's 4 per node, with a floor of 50
+// instead of 200: the subspaces' local paths (5 to 70 viewpoints on the benchmark scenes) come out
+// the same with 50 kicks as with 200 on all three scenes, and the solver's time on MBS falls from 65
+// to 21 ms. Tours of 50 nodes or more (GO's, the TSPLIB benchmark's) keep their budget.
+constexpr int kMinAutomaticKicks = 50;
+
 // The legs between consecutive stops, exact, timed into `search_ms`.
 void search_consecutive(const std::vector<int>& stops, LegCache& legs, double& search_ms) {
   const auto t0 = Clock::now();
@@ -69,6 +75,7 @@ std::vector<int> hierarchical_stops(const std::vector<Viewpoint>& viewpoints, Le
   tsp::SolverOptions options;
   options.seed = derived_seed(config.seed, 0);
   options.iterations = config.planning.tsp_iterations;
+  options.min_automatic_iterations = kMinAutomaticKicks;
   const auto t0 = Clock::now();
   const std::vector<SubspaceTask> tasks = global_sequence(viewpoints, config.scene.start_m, closed, options);
   result.timing.sequence_ms = ms_since(t0);
@@ -105,6 +112,7 @@ std::vector<int> global_stops(const std::vector<Viewpoint>& viewpoints, LegCache
   tsp::SolverOptions options;
   options.seed = derived_seed(config.seed, 0);
   options.iterations = config.planning.tsp_iterations;
+  options.min_automatic_iterations = kMinAutomaticKicks;
   std::vector<int> stops =
       solve_lazily(
           1,

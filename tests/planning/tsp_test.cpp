@@ -160,6 +160,22 @@ TEST(TourSolver, StartsFromAGivenOrderWhenItIsOne) {
   }
 }
 
+// The automatic budget is 4 kicks per node with a floor the caller may lower (the planner uses 50);
+// a warm start spends a quarter of it.
+TEST(TourSolver, AutomaticBudgetIsFourKicksPerNodeAboveTheFloor) {
+  for (const int n : {20, 80}) {
+    const CostMatrix c = random_costs(n, true, 5);
+    for (const int floor : {200, 50}) {
+      SolverOptions o;
+      o.min_automatic_iterations = floor;
+      const TourResult r = solve_tour(c, 0, o);
+      EXPECT_EQ(r.iterations, std::max(floor, 4 * n)) << n << " nodes, floor " << floor;
+      o.initial_order = r.order;
+      EXPECT_EQ(solve_tour(c, 0, o).iterations, (std::max(floor, 4 * n) + 3) / 4) << n << " nodes, floor " << floor;
+    }
+  }
+}
+
 TEST(TourSolver, BadInputsAreNamed) {
   EXPECT_THROW(solve_tour(CostMatrix()), PlanningError);
   EXPECT_THROW(solve_tour(CostMatrix(4), 4), PlanningError);

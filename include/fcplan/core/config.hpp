@@ -133,7 +133,7 @@ struct PlanningConfig {
   double junction_radius_m = 2.0;
   int refine_trials = 10000;           // K random 2-opt trials per junction
   bool return_home = true;
-  int tsp_iterations = -1;             // kicks of the tour solver per problem; -1 = 4 per node, >= 200;
+  int tsp_iterations = -1;             // kicks of the tour solver per problem; -1 = 4 per node, >= 50;
                                        // a re-solve after path searches starts from the last tour with a quarter
   // A* only for the blocked legs a tour actually uses; the others keep their straight length as a
   // lower bound. false = A* for every blocked pair a subspace has (the paper's full matrix).

@@ -74,7 +74,8 @@ std::vector<int> closed_heuristic(const CostMatrix& cost, double m, const std::v
   const int n = cost.size();
   const bool symmetric = cost.is_symmetric();
   if (!symmetric) options.initial_order.clear();  // the 2n-node problem's tours are not the caller's orders
-  if (options.iterations < 0) options.iterations = std::max(200, 4 * (n - static_cast<int>(!arcs.empty())));
+  if (options.iterations < 0)
+    options.iterations = std::max(options.min_automatic_iterations, 4 * (n - static_cast<int>(!arcs.empty())));
   // A start from a given order needs a quarter of the kicks (SolverOptions::initial_order).
   if (detail::is_tour_of(options.initial_order, n)) options.iterations = (options.iterations + 3) / 4;
   if (symmetric) {

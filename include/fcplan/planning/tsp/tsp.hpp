@@ -39,8 +39,10 @@ class CostMatrix {
 
 struct SolverOptions {
   std::uint64_t seed = 1;
-  // Kicks of the iterated search (the budget). Negative = automatic: 4 n, at least 200.
+  // Kicks of the iterated search (the budget). Negative = automatic: 4 n, at least
+  // `min_automatic_iterations`.
   int iterations = -1;
+  int min_automatic_iterations = 200;
   // Wall-clock limit in seconds on top of the iteration budget; 0 = none. A time limit makes the
   // result depend on the machine; the planner never sets one.
   double time_limit_s = 0.0;
