@@ -185,7 +185,7 @@ int run_and_write(PlanRequest& rq) {
                      {"covered_points", st.covered_points},
                      {"poses_evaluated", st.poses_evaluated},
                      {"lines_of_sight", st.lines_of_sight},
-                     {"evaluations_stopped_early", st.stopped_early},
+                     {"early_stops", st.early_stops},
                      {"time_ms", st.time_ms}});
   report["viewpoint_steps"] = steps;
   report["unseen"] = {{"occluded", vr.unseen_occluded}, {"gimbal", vr.unseen_gimbal}, {"internal", vr.unseen_internal}};

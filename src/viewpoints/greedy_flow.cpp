@@ -64,11 +64,11 @@ void Generator::run_greedy(ViewpointResult& out) {
   auto step = [&](const std::string& name, Clock::time_point since) {
     out.steps.push_back({name, static_cast<int>(cover.picks().size()), cover.covered_points(),
                          cover.evaluations() - evaluations, cover.bound_refreshes() - refreshes, ms_since(since),
-                         cover.walks() - walks, cover.stopped_early() - stopped});
+                         cover.walks() - walks, cover.early_stops() - stopped});
     evaluations = cover.evaluations();
     refreshes = cover.bound_refreshes();
     walks = cover.walks();
-    stopped = cover.stopped_early();
+    stopped = cover.early_stops();
   };
   t = Clock::now();
   // Densify where it is needed: when the cover reaches each share, poses for seeds twice as close

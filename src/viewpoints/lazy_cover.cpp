@@ -9,9 +9,9 @@
 
 namespace fcplan {
 
-LazyCover::LazyCover(const VisibilityModel& visibility, double tolerance, int batch)
+LazyCover::LazyCover(const VisibilityModel& visibility, double tolerance, int batch, bool stop_early)
     : visibility_(visibility), units_(visibility.units()), tolerance_(std::clamp(tolerance, 0.0, 0.5)),
-      batch_(std::max(1, batch)) {
+      batch_(std::max(1, batch)), stop_early_(stop_early) {
   covered_.assign(units_.size(), 0);
   uncovered_weight_.resize(units_.size());
   for (std::size_t u = 0; u < units_.size(); ++u) uncovered_weight_[u] = units_.weight(u);
@@ -100,8 +100,9 @@ std::uint64_t LazyCover::partial_bound(int i) const {
 
 namespace {
 
-// Walks per group of an evaluation that may stop early: measured on the three scenes, 16 spares the
-// most time (8 and 24 to 96 spare fewer walks or split less well between the cores).
+// Walks per group of an evaluation that may stop early. Measured on the three scenes (viewpoint
+// stage, 3 interleaved runs): 16 was the fastest; 8 tests the bound too often, and 24 to 96 stop
+// later (groups of 64 split between the cores were no faster either).
 constexpr std::size_t kWalkGroup = 16;
 
 }  // namespace
@@ -138,14 +139,16 @@ std::uint64_t LazyCover::evaluate(int i, std::uint64_t threshold, long long& wal
     seen = gain(i);
   }
   for (std::uint32_t u : pending) rest += units_.weight(u);
-  // Groups of walks, the bound tested after each; with no best known yet nothing can stop it.
-  const std::size_t group = threshold > 0 ? kWalkGroup : pending.size();
-  std::vector<char> clear;
+  // Groups of walks, the bound tested after each; with no best known yet nothing can stop it, and
+  // all the walks go in one call (which splits long lists between the cores).
+  const std::size_t group = threshold > 0 && stop_early_ ? kWalkGroup : pending.size();
+  char group_clear[kWalkGroup];
+  std::vector<char> all_clear(group > kWalkGroup ? group : 0);
+  char* clear = group > kWalkGroup ? all_clear.data() : group_clear;
   std::size_t done = 0;
   while (done < pending.size()) {
     const std::size_t n = std::min(group, pending.size() - done);
-    clear.resize(n);
-    visibility_.lines_of_sight(c.pose.position, pending.data() + done, n, clear.data());
+    visibility_.lines_of_sight(c.pose.position, pending.data() + done, n, clear);
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t u = pending[done + k];
       rest -= units_.weight(u);
@@ -247,7 +250,7 @@ void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
     for (std::size_t k = 0; k < fresh.size(); ++k) {
       const int i = fresh[k];
       walks_ += walked[k];
-      if (state_[i] == kPartial) ++stopped_early_;
+      if (state_[i] == kPartial) ++early_stops_;
       push(i, value[k]);
       if (state_[i] == kExact && value[k] > 0) consider(i, value[k]);
     }

@@ -164,8 +164,9 @@ void VisibilityModel::lines_of_sight(const Vec3& eye, const std::uint32_t* units
   const auto walk = [&](std::size_t k) {
     clear[k] = line_of_sight_bidirectional(occlusion_, eye, points_[units_.rep(units[k])]) ? 1 : 0;
   };
-  // Split into chunks that the other core may take: a batch of the greedy cover often holds one or
-  // two evaluations among cheap bound refreshes, and one core would wait for the other's walks.
+  // Long lists are split into chunks that the other core may take: the greedy cover's first
+  // evaluations after a pick walk all their units in one call (no best gain is known yet to stop
+  // them early), often one or two of them in a batch of cheap bound refreshes.
   constexpr std::size_t kChunk = 48;
   if (n <= 2 * kChunk) {
     for (std::size_t k = 0; k < n; ++k) walk(k);

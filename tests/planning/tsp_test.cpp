@@ -163,6 +163,7 @@ TEST(TourSolver, StartsFromAGivenOrderWhenItIsOne) {
 // The automatic budget is 4 kicks per node with a floor the caller may lower (the planner uses 50);
 // a warm start spends a quarter of it.
 TEST(TourSolver, AutomaticBudgetIsFourKicksPerNodeAboveTheFloor) {
+  EXPECT_EQ(SolverOptions{}.min_automatic_iterations, 200);  // fcplan tsp's budget
   for (const int n : {20, 80}) {
     const CostMatrix c = random_costs(n, true, 5);
     for (const int floor : {200, 50}) {

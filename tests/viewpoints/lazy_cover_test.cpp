@@ -193,11 +193,17 @@ TEST(LazyCover, EachPickHasTheLargestExactGainOfItsTurn) {
     EXPECT_EQ(cover.covered_points(), points);
     // Evaluations did stop early, and the picks above are still the greedy's: a stopped
     // evaluation keeps an upper bound as its key (lowering that key, or leaving the walks still
-    // to do out of it, fails them). And they spared walks.
-    EXPECT_GT(cover.stopped_early(), 10) << "batch " << batch;
-    long long full = 0;
-    for (std::size_t i = 0; i < poses.size(); ++i) full += static_cast<long long>(visibility.units_in_view(poses[i]).size());
-    EXPECT_LT(cover.walks(), full) << "batch " << batch;
+    // to do out of it, fails them). The same cover with every evaluation walked in full makes
+    // more walks (its picks may break ties otherwise: which candidates are evaluated differs).
+    EXPECT_GT(cover.early_stops(), 10) << "batch " << batch;
+    LazyCover full(visibility, 0.0, batch, false);
+    full.add(first, std::vector<int>(first.size(), 0));
+    full.run(min_gain, units.point_count() / 3);
+    full.add(second, std::vector<int>(second.size(), 0));
+    full.run(min_gain);
+    EXPECT_EQ(full.early_stops(), 0);
+    EXPECT_EQ(full.covered_points(), cover.covered_points()) << "batch " << batch;
+    EXPECT_LT(cover.walks(), full.walks() * 3 / 4) << "batch " << batch;
   }
 }
 

@@ -8,7 +8,7 @@
 //
 // An evaluation walks the lines of sight in groups of 16, farthest units first, and stops early
 // once the candidate cannot be the best of its turn: what it has seen plus all it has still to
-// walk is below the best exact gain known when its batch began. It keeps that sum as its key (an
+// walk is below the best exact gain known once its batch's stale keys are refreshed. It keeps that sum as its key (an
 // upper bound, so the greedy's choices stay exact) and the walks still to do, which it resumes only
 // if it comes back to the top. Most candidates evaluated are never picked, so many of their walks
 // are never made (MBS: 1.5 M walks per run before, 0.83 M with early stops).
@@ -30,7 +30,9 @@ class LazyCover {
  public:
   // `tolerance`: a candidate is taken once no other's key exceeds its exact gain by more than this
   // share (0: the exact greedy choice; a few percent spare most bound refreshes).
-  explicit LazyCover(const VisibilityModel& visibility, double tolerance = 0.0, int batch = 16);
+  // `stop_early` false: every evaluation walks all its units (what early stops spare, for tests).
+  explicit LazyCover(const VisibilityModel& visibility, double tolerance = 0.0, int batch = 16,
+                     bool stop_early = true);
 
   // Adds candidates (pose, subspace), their keys bounded against what is covered now.
   void add(const std::vector<Pose>& poses, const std::vector<int>& subspaces);
@@ -52,9 +54,9 @@ class LazyCover {
   std::uint64_t covered_points() const { return covered_points_; }
   int evaluations() const { return evaluations_; }
   int bound_refreshes() const { return refreshes_; }
-  // Evaluations stopped early (a candidate resumed and stopped again counts again), and the lines
-  // of sight walked in all.
-  int stopped_early() const { return stopped_early_; }
+  // Early stops of evaluations (a candidate resumed and stopped again counts twice), and the
+  // lines of sight walked in all.
+  int early_stops() const { return early_stops_; }
   long long walks() const { return walks_; }
 
  private:
@@ -101,7 +103,8 @@ class LazyCover {
   std::vector<double> uncovered_weight_;  // per unit: its points, 0 once covered
   WeightedPoints credit_points_;          // the credited units of every pick, pick by pick
   std::uint64_t covered_points_ = 0;
-  int evaluations_ = 0, refreshes_ = 0, stopped_early_ = 0;
+  bool stop_early_;
+  int evaluations_ = 0, refreshes_ = 0, early_stops_ = 0;
   long long walks_ = 0;
 };
 

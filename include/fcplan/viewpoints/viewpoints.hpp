@@ -39,7 +39,8 @@ struct ViewpointStep {
   int bounds_refreshed = 0; // greedy method: upper bounds brought up to date in this step
   double time_ms = 0.0;
   long long lines_of_sight = 0;  // greedy method: occlusion walks of the evaluations in this step
-  int stopped_early = 0;         // greedy method: evaluations stopped once they could not win
+  int early_stops = 0;           // greedy method: evaluations stopped once they could not win (a
+                                 // candidate resumed and stopped again counts twice)
 };
 
 struct ViewpointResult {
