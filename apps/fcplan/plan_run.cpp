@@ -214,6 +214,7 @@ int run_and_write(PlanRequest& rq) {
                                    {"blocked_pairs", st.blocked_pairs},
                                    {"searched_pairs", st.searched_pairs},
                                    {"unreachable_pairs", st.unreachable_pairs},
+                                   {"lazy_rounds", st.lazy_rounds},
                                    {"junctions", st.junctions},
                                    {"refine_trials", st.refine_trials},
                                    {"refine_accepted", st.refine_accepted},

@@ -3,6 +3,7 @@
 
 #include <oneapi/tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -33,16 +34,41 @@ void search_consecutive(const std::vector<int>& stops, LegCache& legs, double& s
   search_ms += ms_since(t0);
 }
 
+// The legs a re-solve is likely to want next: when a tour's leg (a, b) turns out blocked, the tour
+// usually reroutes a or b through a neighbour whose straight leg may be blocked too. So with the
+// bounded legs a tour uses, the kLegsAhead cheapest bounded legs from each of their ends to the
+// tour's other stops are searched in the same round. On MBS: 28 rounds -> 14, 216 -> 274 legs
+// searched, local tours 80 -> 39 ms; GO 77 rounds -> 29, 2090 -> 923 ms; the same paths.
+constexpr int kLegsAhead = 2;
+
+void add_legs_ahead(const std::vector<int>& tour, const LegCache::Pairs& used, const LegCache& legs,
+                    LegCache::Pairs& out) {
+  std::vector<std::pair<double, int>> near;
+  for (const auto& [a, b] : used)
+    for (const int end : {a, b}) {
+      near.clear();
+      for (const int other : tour)
+        if (other != end && legs.known(end, other) && !legs.exact(end, other))
+          near.emplace_back(legs.cost(end, other), other);
+      const std::size_t n = std::min<std::size_t>(kLegsAhead, near.size());
+      std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(n), near.end());
+      for (std::size_t j = 0; j < n; ++j) out.emplace_back(end, near[j].second);
+    }
+}
+
 // Solves `count` tours (`solve(k, previous)`, in parallel, one slot each) until every tour uses
-// exact costs only: after each round the bounded legs the tours use are searched (A*), and the
-// tours that used any are solved again, from their last tour (`previous`, empty the first time).
-// A tour optimal on the lower bounds whose own legs are exact is optimal on the exact costs too, so
-// the answer loses nothing; A* runs only on legs that a tour wanted.
+// exact costs only: after each round the bounded legs the tours use are searched (A*), with the
+// legs likely wanted next (add_legs_ahead), and the tours that used any are solved again, from
+// their last tour (`previous`, empty the first time). A tour optimal on the lower bounds whose own
+// legs are exact is optimal on the exact costs too, so the answer loses nothing; A* runs only on
+// legs that a tour wanted or was about to.
 template <class Solve>
-std::vector<std::vector<int>> solve_lazily(std::size_t count, Solve&& solve, LegCache& legs, PlanningTiming& timing) {
+std::vector<std::vector<int>> solve_lazily(std::size_t count, Solve&& solve, LegCache& legs, PlanningResult& result) {
+  PlanningTiming& timing = result.timing;
   std::vector<std::vector<int>> tours(count);
   std::vector<char> open(count, 1);
   while (true) {
+    ++result.stats.lazy_rounds;
     auto t0 = Clock::now();
     tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
       if (open[k]) tours[k] = solve(k, tours[k]);
@@ -54,6 +80,7 @@ std::vector<std::vector<int>> solve_lazily(std::size_t count, Solve&& solve, Leg
       const LegCache::Pairs b = legs.bounded(legs_of(tours[k]));
       open[k] = !b.empty();
       pending.insert(pending.end(), b.begin(), b.end());
+      add_legs_ahead(tours[k], b, legs, pending);
     }
     if (pending.empty()) return tours;
     t0 = Clock::now();
@@ -96,7 +123,7 @@ std::vector<int> hierarchical_stops(const std::vector<Viewpoint>& viewpoints, Le
         o.seed = derived_seed(config.seed, 1 + static_cast<std::uint64_t>(tasks[k].subspace));
         return local_path(tasks[k], legs, o, previous);
       },
-      legs, result.timing);
+      legs, result);
 
   std::vector<int> stops{kStart};
   for (const auto& l : local) stops.insert(stops.end(), l.begin(), l.end());
@@ -118,7 +145,7 @@ std::vector<int> global_stops(const std::vector<Viewpoint>& viewpoints, LegCache
       solve_lazily(
           1,
           [&](std::size_t, const std::vector<int>& previous) { return tour_over(all, closed, legs, options, previous); },
-          legs, result.timing)[0];
+          legs, result)[0];
   if (closed) stops.push_back(kStart);
   return stops;
 }
