@@ -43,12 +43,17 @@ constexpr int kLegsAhead = 2;
 
 void add_legs_ahead(const std::vector<int>& tour, const LegCache::Pairs& used, const LegCache& legs,
                     LegCache::Pairs& out) {
+  const auto is_used = [&](int x, int y) {
+    return std::find_if(used.begin(), used.end(), [&](const auto& p) {
+             return (p.first == x && p.second == y) || (p.first == y && p.second == x);
+           }) != used.end();
+  };
   std::vector<std::pair<double, int>> near;
   for (const auto& [a, b] : used)
     for (const int end : {a, b}) {
       near.clear();
-      for (const int other : tour)
-        if (other != end && legs.known(end, other) && !legs.exact(end, other))
+      for (const int other : tour)  // the legs already asked for are searched anyway
+        if (other != end && legs.known(end, other) && !legs.exact(end, other) && !is_used(end, other))
           near.emplace_back(legs.cost(end, other), other);
       const std::size_t n = std::min<std::size_t>(kLegsAhead, near.size());
       std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(n), near.end());
@@ -62,8 +67,10 @@ void add_legs_ahead(const std::vector<int>& tour, const LegCache::Pairs& used, c
 // their last tour (`previous`, empty the first time). A tour optimal on the lower bounds whose own
 // legs are exact is optimal on the exact costs too, so the answer loses nothing; A* runs only on
 // legs that a tour wanted or was about to.
+// `closed`: each tour returns from its last stop to its first (a closed tour lists each stop once).
 template <class Solve>
-std::vector<std::vector<int>> solve_lazily(std::size_t count, Solve&& solve, LegCache& legs, PlanningResult& result) {
+std::vector<std::vector<int>> solve_lazily(std::size_t count, Solve&& solve, LegCache& legs, PlanningResult& result,
+                                           bool closed = false) {
   PlanningTiming& timing = result.timing;
   std::vector<std::vector<int>> tours(count);
   std::vector<char> open(count, 1);
@@ -77,7 +84,9 @@ std::vector<std::vector<int>> solve_lazily(std::size_t count, Solve&& solve, Leg
     LegCache::Pairs pending;
     for (std::size_t k = 0; k < count; ++k) {
       if (!open[k]) continue;
-      const LegCache::Pairs b = legs.bounded(legs_of(tours[k]));
+      LegCache::Pairs used = legs_of(tours[k]);
+      if (closed && tours[k].size() > 1) used.emplace_back(tours[k].back(), tours[k].front());
+      const LegCache::Pairs b = legs.bounded(used);
       open[k] = !b.empty();
       pending.insert(pending.end(), b.begin(), b.end());
       add_legs_ahead(tours[k], b, legs, pending);
@@ -145,7 +154,7 @@ std::vector<int> global_stops(const std::vector<Viewpoint>& viewpoints, LegCache
       solve_lazily(
           1,
           [&](std::size_t, const std::vector<int>& previous) { return tour_over(all, closed, legs, options, previous); },
-          legs, result)[0];
+          legs, result, closed)[0];
   if (closed) stops.push_back(kStart);
   return stops;
 }

@@ -160,6 +160,23 @@ TEST(Planner, LazyPathSearchSearchesLessForTheSameFlight) {
   EXPECT_LE(lazy.path.estimated_time_s, 1.03 * eager.path.estimated_time_s);
 }
 
+// GO's one tour is closed when the flight returns home: the way home is a leg of the tour too,
+// searched when blocked before the tour is accepted (else the tour was chosen on its straight
+// length). On this world the lazy search gives the full matrix's flight with or without that (the
+// way home chosen is free), so this guards the closed lazy GO as a whole, not that line.
+TEST(Planner, LazyGlobalTourHomeIsAsGoodAsTheFullMatrix) {
+  World w = t_junction_world();
+  w.config.planning.return_home = true;
+  w.config.planning.mode = "global";
+  const PlanningResult lazy = plan_coverage_path(w.viewpoints, w.skeleton, w.map, w.config);
+  w.config.planning.lazy_path_search = false;
+  const PlanningResult eager = plan_coverage_path(w.viewpoints, w.skeleton, w.map, w.config);
+  expect_valid_flight(w, lazy);
+  expect_valid_flight(w, eager);
+  EXPECT_LE(lazy.path.estimated_time_s, 1.01 * eager.path.estimated_time_s);
+  EXPECT_LT(lazy.stats.searched_pairs, eager.stats.searched_pairs);
+}
+
 TEST(Planner, ReturnHomeClosesTheFlight) {
   World w = t_junction_world();
   w.config.planning.return_home = true;

@@ -34,7 +34,8 @@ struct PlanningStats {
   int blocked_pairs = 0;        // of which the segment was blocked
   int searched_pairs = 0;       // of which A* ran (all blocked ones unless planning.lazy_path_search)
   int unreachable_pairs = 0;    // of which A* found no path (never used by the result)
-  int lazy_rounds = 0;          // rounds of tour solving, each followed by the searches it asked for
+  int lazy_rounds = 0;          // rounds of tour solving (with planning.lazy_path_search, each but the
+                                // last followed by the searches it asked for)
   int junctions = 0;            // skeleton joints refined (with at least 3 movable stops nearby)
   int junction_stops = 0;       // stops near them, summed
   int refine_trials = 0;
