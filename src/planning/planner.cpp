@@ -36,9 +36,10 @@ void search_consecutive(const std::vector<int>& stops, LegCache& legs, double& s
 
 // The legs a re-solve is likely to want next: when a tour's leg (a, b) turns out blocked, the tour
 // usually reroutes a or b through a neighbour whose straight leg may be blocked too. So with the
-// bounded legs a tour uses, the kLegsAhead cheapest bounded legs from each of their ends to the
-// tour's other stops are searched in the same round. On MBS: 28 rounds -> 14, 216 -> 274 legs
-// searched, local tours 80 -> 39 ms; GO 77 rounds -> 29, 2090 -> 923 ms; the same paths.
+// bounded legs a tour uses, the kLegsAhead cheapest other bounded legs from each of their ends to
+// the tour's other stops are searched in the same round. On MBS: 28 rounds -> 12, 216 -> 301 legs
+// searched, local tours 80 -> ~32 ms; GO 77 rounds -> 25, 2090 -> 665-861 ms; the same paths.
+// (1 leg ahead: 16 rounds, 263 legs; planning within the noise of 2.)
 constexpr int kLegsAhead = 2;
 
 void add_legs_ahead(const std::vector<int>& tour, const LegCache::Pairs& used, const LegCache& legs,
