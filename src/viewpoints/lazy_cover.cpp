@@ -100,9 +100,10 @@ std::uint64_t LazyCover::partial_bound(int i) const {
 
 namespace {
 
-// Walks per group of an evaluation that may stop early. Measured on the three scenes (viewpoint
-// stage, 3 interleaved runs): 16 was the fastest; 8 tests the bound too often, and 24 to 96 stop
-// later (groups of 64 split between the cores were no faster either).
+// Walks per group of an evaluation that may stop early. MBS's viewpoint stage, 3 interleaved runs:
+// 16 was the fastest of 16 / 32 / 48 / 64 (the last split between the cores); single runs of 8 and
+// 24 gave 450 and 349 ms against ~420 (24 picks other viewpoints: MBS's path 1266.5 m, over its
+// target). docs/benchmark.md, session 8.
 constexpr std::size_t kWalkGroup = 16;
 
 }  // namespace
