@@ -22,9 +22,10 @@ double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std
 
 // The automatic kick budget of the planner's tours (the subspaces' local paths, the global
 // sequence, GO's one tour) is the solver's 4 per node, with a floor of 50 instead of 200: the
-// local paths (5 to 70 viewpoints on the benchmark scenes) come out the same with 50 kicks as with
-// 200 on all three scenes, and MBS's local tours take 21 ms instead of 65. Tours of 50 nodes or
-// more (GO's on 49 viewpoints or more) keep their budget; `fcplan tsp` keeps the solver's 200.
+// local paths (5 to 70 viewpoints on the benchmark scenes) come out the same with a flat 50 kicks
+// as with 200 on all three scenes, and with this rule MBS's local tours took 66 ms instead of 110
+// (one run each, before the legs ahead below). Tours of 50 nodes or more (GO's on 49 viewpoints or
+// more) keep their budget; `fcplan tsp` keeps the solver's 200.
 constexpr int kMinAutomaticKicks = 50;
 
 // The legs between consecutive stops, exact, timed into `search_ms`.
