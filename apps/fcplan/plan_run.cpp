@@ -186,6 +186,7 @@ int run_and_write(PlanRequest& rq) {
                      {"poses_evaluated", st.poses_evaluated},
                      {"lines_of_sight", st.lines_of_sight},
                      {"early_stops", st.early_stops},
+                     {"capped_picks", st.capped_picks},
                      {"time_ms", st.time_ms}});
   report["viewpoint_steps"] = steps;
   report["unseen"] = {{"occluded", vr.unseen_occluded}, {"gimbal", vr.unseen_gimbal}, {"internal", vr.unseen_internal}};

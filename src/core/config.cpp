@@ -121,6 +121,7 @@ void ViewpointConfig::validate(std::vector<std::string>& problems) const {
   c.positive("coverage_target", coverage_target);
   c.in_closed("coverage_target", coverage_target, 0.0, 1.0);
   c.in_closed("greedy_tolerance", greedy_tolerance, 0.0, 0.5);
+  c.at_least("max_evaluations_per_pick", max_evaluations_per_pick, 0);
   if (method != "greedy" && method != "paper")
     c.fail("viewpoints.method must be \"greedy\" or \"paper\", got \"" + method + "\"");
 }

@@ -50,6 +50,7 @@ void Generator::run_greedy(ViewpointResult& out) {
   int spacing = seed_spacing();
   candidate_pool(std::vector<char>(units_.size(), 1), spacing, poses, subspaces);
   LazyCover cover(visibility_, config_.viewpoints.greedy_tolerance);
+  cover.set_max_evaluations_per_pick(config_.viewpoints.max_evaluations_per_pick);
   cover.add(poses, subspaces);
   out.steps.push_back({"candidate poses (eq. 3 and normals)", static_cast<int>(poses.size()), 0, 0, 0, ms_since(t)});
 
@@ -59,12 +60,13 @@ void Generator::run_greedy(ViewpointResult& out) {
   const std::uint64_t target =
       target_share >= 1.0 ? ~std::uint64_t{0}
                           : static_cast<std::uint64_t>(std::ceil(target_share * static_cast<double>(units_.point_count())));
-  int evaluations = 0, refreshes = 0, stopped = 0;
+  int evaluations = 0, refreshes = 0, stopped = 0, capped = 0;
   long long walks = 0;
   auto step = [&](const std::string& name, Clock::time_point since) {
     out.steps.push_back({name, static_cast<int>(cover.picks().size()), cover.covered_points(),
                          cover.evaluations() - evaluations, cover.bound_refreshes() - refreshes, ms_since(since),
-                         cover.walks() - walks, cover.early_stops() - stopped});
+                         cover.walks() - walks, cover.early_stops() - stopped, cover.capped_picks() - capped});
+    capped = cover.capped_picks();
     evaluations = cover.evaluations();
     refreshes = cover.bound_refreshes();
     walks = cover.walks();

@@ -68,6 +68,7 @@ void LazyCover::add(const std::vector<Pose>& poses, const std::vector<int>& subs
 
 void LazyCover::pick(int i) {
   picked_[i] = 1;
+  evaluations_at_pick_ = evaluations_;
   UnitSet credit;
   for (std::uint32_t u : pool_[i].seen)
     if (!covered_[u]) {
@@ -203,9 +204,15 @@ void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
     }
     const bool top_fresh = stamp_[top.index] == picks_.size();
     if (top_fresh && state_[top.index] == kExact) consider(top.index, top.value);
-    // No key (an upper bound) beats the best known gain by more than the tolerance: take it.
-    if (best >= 0 && static_cast<double>(best_gain) >= (1.0 - tolerance_) * static_cast<double>(top.value)) {
+    // No key (an upper bound) beats the best known gain by more than the tolerance, or the cap
+    // on evaluations per pick is reached: take it.
+    const bool within_tolerance =
+        best >= 0 && static_cast<double>(best_gain) >= (1.0 - tolerance_) * static_cast<double>(top.value);
+    const bool capped = best >= 0 && !within_tolerance && max_evaluations_ > 0 &&
+                        evaluations_ - evaluations_at_pick_ >= max_evaluations_;
+    if (within_tolerance || capped) {
       if (best_gain < min_gain) break;
+      capped_picks_ += capped;
       pick(best);
       best = -1;
       continue;

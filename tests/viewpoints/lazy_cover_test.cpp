@@ -128,39 +128,53 @@ std::vector<std::uint64_t> exact_gains(const std::vector<UnitSet>& seen, std::si
   return out;
 }
 
-// Boxes and a tube on a plane, poses all around: occlusion matters, so frustum bounds are loose
-// and the lazy cover must still pick exactly what the plain greedy picks.
-TEST(LazyCover, EachPickHasTheLargestExactGainOfItsTurn) {
-  std::vector<Vec3> points = scenes::sample_tubes({{Vec3(0, 0, 0), Vec3(0, 0, 8), 1.5, false, false}}, 0.2);
-  std::mt19937_64 rng(7);
-  for (int b = 0; b < 3; ++b) {
-    const Vec3 c = uniform(rng, -8, 8);
-    for (double x = -1.5; x <= 1.5; x += 0.2)
-      for (double y = -1.5; y <= 1.5; y += 0.2) {
-        points.push_back(Vec3(c.x() + x, c.y() + y, 0.0));
-        points.push_back(Vec3(c.x() + x, c.y() + y, 3.0));
-        points.push_back(Vec3(c.x() + x, c.y() - 1.5, 0.2 * std::floor(15.0 * (y + 1.5) / 3.0)));
-      }
-  }
-  Aabb bounds{Vec3::Constant(1e9), Vec3::Constant(-1e9)};
-  for (const Vec3& p : points) bounds.min = bounds.min.cwiseMin(p), bounds.max = bounds.max.cwiseMax(p);
-  const VoxelGrid lattice(Aabb{bounds.min - Vec3::Constant(0.5), bounds.max + Vec3::Constant(0.5)}, 0.4, 0.0);
-  const SurfaceUnits units(points, lattice);
-  const SparseOccupancy occlusion = SparseOccupancy::of_points(points, 0.2);
-  CameraConfig cc;
-  cc.max_range_m = 11;
-  const Camera camera(cc);
-  const VisibilityModel visibility(points, units, occlusion, camera);
-
+// Boxes and a tube on a plane, poses all around: occlusion matters, so frustum bounds are loose.
+struct OccludedWorld {
+  std::vector<Vec3> points;
+  SurfaceUnits units;
+  SparseOccupancy occlusion;
+  Camera camera;
   std::vector<Pose> poses;
-  std::uniform_real_distribution<double> d(-14, 14), h(0.5, 10);
-  while (poses.size() < 300) {
-    const Vec3 eye(d(rng), d(rng), h(rng));
-    if (eye.head<2>().norm() < 4.0) continue;
-    Pose p{eye, 0.0, 0.0};
-    look_at(eye, uniform(rng, -6, 6).cwiseProduct(Vec3(1, 1, 0.5)) + Vec3(0, 0, 3), p.pitch_rad, p.yaw_rad);
-    poses.push_back(p);
+
+  OccludedWorld() : camera(camera_config()) {
+    points = scenes::sample_tubes({{Vec3(0, 0, 0), Vec3(0, 0, 8), 1.5, false, false}}, 0.2);
+    std::mt19937_64 rng(7);
+    for (int b = 0; b < 3; ++b) {
+      const Vec3 c = uniform(rng, -8, 8);
+      for (double x = -1.5; x <= 1.5; x += 0.2)
+        for (double y = -1.5; y <= 1.5; y += 0.2) {
+          points.push_back(Vec3(c.x() + x, c.y() + y, 0.0));
+          points.push_back(Vec3(c.x() + x, c.y() + y, 3.0));
+          points.push_back(Vec3(c.x() + x, c.y() - 1.5, 0.2 * std::floor(15.0 * (y + 1.5) / 3.0)));
+        }
+    }
+    Aabb bounds{Vec3::Constant(1e9), Vec3::Constant(-1e9)};
+    for (const Vec3& p : points) bounds.min = bounds.min.cwiseMin(p), bounds.max = bounds.max.cwiseMax(p);
+    const VoxelGrid lattice(Aabb{bounds.min - Vec3::Constant(0.5), bounds.max + Vec3::Constant(0.5)}, 0.4, 0.0);
+    units = SurfaceUnits(points, lattice);
+    occlusion = SparseOccupancy::of_points(points, 0.2);
+    std::uniform_real_distribution<double> d(-14, 14), h(0.5, 10);
+    while (poses.size() < 300) {
+      const Vec3 eye(d(rng), d(rng), h(rng));
+      if (eye.head<2>().norm() < 4.0) continue;
+      Pose p{eye, 0.0, 0.0};
+      look_at(eye, uniform(rng, -6, 6).cwiseProduct(Vec3(1, 1, 0.5)) + Vec3(0, 0, 3), p.pitch_rad, p.yaw_rad);
+      poses.push_back(p);
+    }
   }
+  static CameraConfig camera_config() {
+    CameraConfig cc;
+    cc.max_range_m = 11;
+    return cc;
+  }
+};
+
+// The lazy cover must pick exactly what the plain greedy picks.
+TEST(LazyCover, EachPickHasTheLargestExactGainOfItsTurn) {
+  const OccludedWorld world;
+  const SurfaceUnits& units = world.units;
+  const std::vector<Pose>& poses = world.poses;
+  const VisibilityModel visibility(world.points, units, world.occlusion, world.camera);
   const std::vector<UnitSet> seen = visibility.visible_units(poses);
   const std::uint64_t min_gain = 3;
 
@@ -204,6 +218,50 @@ TEST(LazyCover, EachPickHasTheLargestExactGainOfItsTurn) {
     EXPECT_EQ(full.early_stops(), 0);
     EXPECT_EQ(full.covered_points(), cover.covered_points()) << "batch " << batch;
     EXPECT_LT(cover.walks(), full.walks() * 3 / 4) << "batch " << batch;
+  }
+}
+
+// The cap on evaluations per pick: a pick follows at most cap + batch - 1 new evaluations (the cap
+// is checked between batches), each pick's gain is still its exact gain at its turn, and a cap
+// that is never reached changes nothing.
+TEST(LazyCover, CapOnEvaluationsPerPickBoundsTheSearchOfEachPick) {
+  const OccludedWorld world;
+  const SurfaceUnits& units = world.units;
+  const VisibilityModel visibility(world.points, units, world.occlusion, world.camera);
+  const std::vector<UnitSet> seen = visibility.visible_units(world.poses);
+  const std::vector<int> subspaces(world.poses.size(), 0);
+  const std::uint64_t stop = units.point_count() * 9 / 10;
+  for (int batch : {1, 4}) {
+    LazyCover free(visibility, 0.0, batch);
+    free.add(world.poses, subspaces);
+    free.run(1, stop);
+    const int cap = 3;
+    // Without a cap the greedy needs more than the cap allows: the check below can fail.
+    ASSERT_GT(free.evaluations(), static_cast<int>(free.picks().size()) * (cap + batch - 1)) << "batch " << batch;
+    EXPECT_EQ(free.capped_picks(), 0);
+
+    LazyCover capped(visibility, 0.0, batch);
+    capped.set_max_evaluations_per_pick(cap);
+    capped.add(world.poses, subspaces);
+    capped.run(1, stop);
+    ASSERT_GE(capped.covered_points(), stop);
+    EXPECT_GT(capped.capped_picks(), 0) << "batch " << batch;
+    EXPECT_LE(capped.evaluations(), static_cast<int>(capped.picks().size()) * (cap + batch - 1)) << "batch " << batch;
+    std::vector<char> covered(units.size(), 0);
+    for (std::size_t k = 0; k < capped.picks().size(); ++k) {
+      const std::vector<std::uint64_t> g = exact_gains(seen, world.poses.size(), units, covered);
+      const int pick = capped.picks()[k];
+      ASSERT_EQ(capped.gains()[k], g[pick]) << "batch " << batch << " pick " << k;
+      ASSERT_GT(g[pick], 0u);
+      for (std::uint32_t u : seen[pick]) covered[u] = 1;
+    }
+
+    LazyCover loose(visibility, 0.0, batch);
+    loose.set_max_evaluations_per_pick(1 << 30);
+    loose.add(world.poses, subspaces);
+    loose.run(1, stop);
+    EXPECT_EQ(loose.picks(), free.picks()) << "batch " << batch;
+    EXPECT_EQ(loose.capped_picks(), 0);
   }
 }
 

@@ -112,6 +112,9 @@ struct ViewpointConfig {
                                      // (1 = until min_gain_points stops it); the tail of a greedy
                                      // cover is many poses that each add a handful of points
   double greedy_tolerance = 0.03;    // greedy: take a pose within this share of the best bound
+  int max_evaluations_per_pick = 0;  // greedy: after this many new evaluations, take the best pose
+                                     // evaluated so far (0 = no cap; a speed knob that costs
+                                     // quality: docs/benchmark.md, session 9)
   bool both_sides = true;            // greedy: normal poses on both sides of the surface, not only
                                      // on the side the skeleton's sampling ray leaves by
 
@@ -120,7 +123,7 @@ struct ViewpointConfig {
     v("update_rounds", update_rounds); v("seed_spacing_m", seed_spacing_m); v("method", method);
     v("gravitation", gravitation);
     v("set_cover", set_cover); v("min_gain_points", min_gain_points); v("coverage_target", coverage_target);
-    v("greedy_tolerance", greedy_tolerance);
+    v("greedy_tolerance", greedy_tolerance); v("max_evaluations_per_pick", max_evaluations_per_pick);
     v("both_sides", both_sides);
   }
   void validate(std::vector<std::string>& problems) const;

@@ -18,6 +18,7 @@
 // only on the heap, so results never depend on the thread count.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <queue>
 #include <vector>
@@ -33,6 +34,12 @@ class LazyCover {
   // `stop_early` false: every evaluation walks all its units (what early stops spare, for tests).
   explicit LazyCover(const VisibilityModel& visibility, double tolerance = 0.0, int batch = 16,
                      bool stop_early = true);
+
+  // A cap on the search for each pick: once `n` candidates have been evaluated since the last
+  // pick, the best exact gain known is taken even if some key still exceeds it by more than the
+  // tolerance (0: no cap, the default). Checked between batches, so a pick may follow up to
+  // n + batch - 1 evaluations; it depends only on the heap, never on the thread count.
+  void set_max_evaluations_per_pick(int n) { max_evaluations_ = std::max(0, n); }
 
   // Adds candidates (pose, subspace), their keys bounded against what is covered now.
   void add(const std::vector<Pose>& poses, const std::vector<int>& subspaces);
@@ -57,6 +64,8 @@ class LazyCover {
   // Early stops of evaluations (a candidate resumed and stopped again counts twice), and the
   // lines of sight walked in all.
   int early_stops() const { return early_stops_; }
+  // Picks taken by the cap of set_max_evaluations_per_pick.
+  int capped_picks() const { return capped_picks_; }
   long long walks() const { return walks_; }
 
  private:
@@ -104,7 +113,9 @@ class LazyCover {
   WeightedPoints credit_points_;          // the credited units of every pick, pick by pick
   std::uint64_t covered_points_ = 0;
   bool stop_early_;
-  int evaluations_ = 0, refreshes_ = 0, early_stops_ = 0;
+  int max_evaluations_ = 0;
+  int evaluations_ = 0, refreshes_ = 0, early_stops_ = 0, capped_picks_ = 0;
+  int evaluations_at_pick_ = 0;  // evaluations_ when the last pick was made
   long long walks_ = 0;
 };
 

@@ -41,6 +41,7 @@ struct ViewpointStep {
   long long lines_of_sight = 0;  // greedy method: occlusion walks of the evaluations in this step
   int early_stops = 0;           // greedy method: evaluations stopped once they could not win (a
                                  // candidate resumed and stopped again counts twice)
+  int capped_picks = 0;          // greedy method: picks taken by viewpoints.max_evaluations_per_pick
 };
 
 struct ViewpointResult {
