@@ -140,12 +140,30 @@ constexpr std::uint8_t kNoMove = 0xff;
 
 // A* from s to g; empty, and `over_limit` set, after `pop_limit` cells when that is > 0.
 std::vector<Index3> search_from(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
-                                const Index3& hi, const Index3& s, const Index3& g, long pop_limit, bool& over_limit) {
+                                const Index3& hi, const Index3& s, const Index3& g, long pop_limit, bool& over_limit,
+                                AstarScratch& scratch) {
   const SearchBox box(blocked, also_blocked, lo, hi, s, g);
   const std::vector<Move>& all = moves();
   constexpr float kInf = std::numeric_limits<float>::infinity();
-  LargeVector<float> cost(box.n, kInf);
-  LargeVector<std::uint8_t> from(box.n, kNoMove);  // the move that reached the cell; bit 7 set = closed
+  constexpr std::uint32_t kStamps = 1u << 24;
+  if (scratch.word.size() < box.n) {
+    scratch.cost.resize(box.n);
+    scratch.word.assign(box.n, 0);
+    scratch.stamp = 0;
+  }
+  if (++scratch.stamp == kStamps) {
+    std::fill(scratch.word.begin(), scratch.word.end(), 0u);
+    scratch.stamp = 1;
+  }
+  const std::uint32_t stamp = scratch.stamp;
+  float* const cost = scratch.cost.data();
+  std::uint32_t* const word = scratch.word.data();
+  // The move that reached cell c (bit 7 set = closed), kNoMove when this search has not reached it.
+  const auto from = [&](std::size_t c) -> std::uint8_t {
+    return (word[c] >> 8) == stamp ? static_cast<std::uint8_t>(word[c]) : kNoMove;
+  };
+  const auto cost_of = [&](std::size_t c) { return (word[c] >> 8) == stamp ? cost[c] : kInf; };
+  const auto set_from = [&](std::size_t c, std::uint8_t move) { word[c] = stamp << 8 | move; };
   const auto open_entry = [](float f, float h, std::size_t cell) {
     return Open{order_bits(f) << 32 | order_bits(h), static_cast<std::uint32_t>(cell)};
   };
@@ -153,19 +171,20 @@ std::vector<Index3> search_from(const VoxelGrid& blocked, const VoxelGrid* also_
   const auto h_of = [&](const Index3& i) { return octile(i.x() - g.x(), i.y() - g.y(), i.z() - g.z()); };
   const std::size_t start = box.cell_of(s), goal = box.cell_of(g);
   cost[start] = 0.0f;
+  set_from(start, kNoMove);
   open.push(open_entry(h_of(s), h_of(s), start));
   long pops = 0;
   while (!open.empty()) {
     const Open top = open.top();
     open.pop();
     const std::size_t c = top.cell;
-    if (from[c] != kNoMove && (from[c] & 0x80)) continue;
+    const std::uint8_t reached_by = from(c);
+    if (reached_by != kNoMove && (reached_by & 0x80)) continue;
     if (pop_limit > 0 && ++pops > pop_limit) {
       over_limit = true;
       return {};
     }
-    if (c == start && from[c] == kNoMove) from[c] = 0x80 | 0x7f;  // closed, no parent
-    else from[c] |= 0x80;
+    set_from(c, c == start && reached_by == kNoMove ? 0x80 | 0x7f : reached_by | 0x80);  // closed (the start: no parent)
     if (c == goal) break;
     const Index3 at = box.index_of(c);
     const float here = cost[c];
@@ -173,21 +192,22 @@ std::vector<Index3> search_from(const VoxelGrid& blocked, const VoxelGrid* also_
     for (std::size_t m = 0; m < all.size(); ++m) {
       if (blocked_near & box.needs[m]) continue;
       const std::size_t next = c + box.step_off[m];
-      if (from[next] != kNoMove && (from[next] & 0x80)) continue;
+      const std::uint8_t next_from = from(next);
+      if (next_from != kNoMove && (next_from & 0x80)) continue;
       const float nc = here + all[m].length;
-      if (nc >= cost[next]) continue;
+      if (nc >= cost_of(next)) continue;
       cost[next] = nc;
-      from[next] = static_cast<std::uint8_t>(m);
+      set_from(next, static_cast<std::uint8_t>(m));
       const float h = h_of(at + all[m].step);
       open.push(open_entry(nc + h, h, next));
     }
   }
-  if (from[goal] == kNoMove || !(from[goal] & 0x80)) return {};
+  if (from(goal) == kNoMove || !(from(goal) & 0x80)) return {};
   std::vector<Index3> path;
   Index3 at = g;
   for (std::size_t c = goal; c != start;) {
     path.push_back(at);
-    const Move& m = all[from[c] & 0x7f];
+    const Move& m = all[from(c) & 0x7f];
     at -= m.step;
     c = box.cell_of(at);
   }
@@ -220,7 +240,7 @@ int lattice_enclosure(const VoxelGrid& blocked, const VoxelGrid* also_blocked, c
 
 std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
                                   const Index3& hi, const Index3& s, const Index3& g, bool* from_goal, long pop_limit,
-                                  bool* over_limit) {
+                                  bool* over_limit, AstarScratch* scratch) {
   // A* toward an end in a pocket whose mouth faces away floods all the space in front of the
   // pocket before it finds the way round; from inside the pocket it leaves by the mouth and heads
   // straight for the other end. So the search starts at the more closed-in end (on MBS's
@@ -228,8 +248,10 @@ std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* als
   const bool reverse = lattice_enclosure(blocked, also_blocked, g) > lattice_enclosure(blocked, also_blocked, s);
   if (from_goal) *from_goal = reverse;
   bool over = false;
-  std::vector<Index3> path = reverse ? search_from(blocked, also_blocked, lo, hi, g, s, pop_limit, over)
-                                     : search_from(blocked, also_blocked, lo, hi, s, g, pop_limit, over);
+  AstarScratch own;
+  AstarScratch& memory = scratch ? *scratch : own;
+  std::vector<Index3> path = reverse ? search_from(blocked, also_blocked, lo, hi, g, s, pop_limit, over, memory)
+                                     : search_from(blocked, also_blocked, lo, hi, s, g, pop_limit, over, memory);
   if (reverse) std::reverse(path.begin(), path.end());
   if (over_limit) *over_limit = over;
   return path;

@@ -1,11 +1,24 @@
 // Internal: A* on a voxel lattice (used by SafeSpace).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
+#include "fcplan/core/large_buffer.hpp"
 #include "fcplan/geometry/voxel_grid.hpp"
 
 namespace fcplan::detail {
+
+// Memory that lattice_astar reuses from one search to the next: per cell of the search box its
+// cost and a word holding the search's stamp and the move that reached it. A cell counts as
+// unreached unless its stamp is the current search's, so a search touches only the cells it
+// reaches instead of filling its whole box (on MBS the fills were ~30 % of A*'s time: boxes of
+// ~180,000 cells for searches of ~1,400). Not for two searches at once: one per thread.
+struct AstarScratch {
+  LargeVector<float> cost;
+  LargeVector<std::uint32_t> word;  // stamp << 8 | move (bit 7: closed)
+  std::uint32_t stamp = 0;          // the last search's, below 2^24
+};
 
 // The cells of a shortest 26-connected path from s to g that stays inside the box [lo, hi] and off
 // the cells that `blocked` or `also_blocked` (on the same lattice; may be null) mark (cells outside
@@ -13,10 +26,11 @@ namespace fcplan::detail {
 // the box it spans free, so the segment between two consecutive centres crosses free cells only.
 // Empty when there is no such path. The search runs from the end that is more closed in (below);
 // `from_goal`, when given, tells whether it ran from g. With `pop_limit` > 0 it gives up after
-// that many cells, returns empty and sets `*over_limit` (given then).
+// that many cells, returns empty and sets `*over_limit` (given then). `scratch`: memory to reuse
+// (one search at a time), or null for memory of its own.
 std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
                                   const Index3& hi, const Index3& s, const Index3& g, bool* from_goal = nullptr,
-                                  long pop_limit = 0, bool* over_limit = nullptr);
+                                  long pop_limit = 0, bool* over_limit = nullptr, AstarScratch* scratch = nullptr);
 
 // How many of the 26 lattice directions from c meet a cell that `blocked` or `also_blocked` marks
 // within 8 cells (outside the grid is free, and c may lie outside it): how closed in c is.

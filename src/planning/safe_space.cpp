@@ -1,5 +1,7 @@
 #include "fcplan/planning/safe_space.hpp"
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include <algorithm>
 #include <optional>
 
@@ -62,7 +64,13 @@ bool ends_separated(const VoxelGrid& lattice, const LargeVector<std::int32_t>& l
 
 }  // namespace
 
-SafeSpace::SafeSpace(const VoxelMap& map) : inflated_(map.inflated) {
+struct SafeSpace::SearchMemory {
+  tbb::enumerable_thread_specific<detail::AstarScratch> per_thread;
+};
+
+SafeSpace::~SafeSpace() = default;
+
+SafeSpace::SafeSpace(const VoxelMap& map) : inflated_(map.inflated), search_memory_(std::make_unique<SearchMemory>()) {
   struct Coarse {  // builds the coarse lattice however the constructor returns
     SafeSpace& self;
     ~Coarse() {
@@ -170,11 +178,13 @@ std::vector<Index3> SafeSpace::lattice_path(const VoxelGrid& lattice, const Voxe
     // limit, so the path is the one it would have found (on one MBS viewpoint set, five failing
     // coarse searches took 187 ms, 96 ms the first).
     bool over = false;
-    cells = detail::lattice_astar(lattice, also, lo, hi, s, g, nullptr, kPopsBeforeLabelling, &over);
+    // A search runs to its end without waiting on other tasks, so it never shares its thread's memory.
+    detail::AstarScratch& memory = search_memory_->per_thread.local();
+    cells = detail::lattice_astar(lattice, also, lo, hi, s, g, nullptr, kPopsBeforeLabelling, &over, &memory);
     if (over) {
       long_searches_.fetch_add(1, std::memory_order_relaxed);
       if (separated_on(lattice, s, g)) return {};
-      cells = detail::lattice_astar(lattice, also, lo, hi, s, g);
+      cells = detail::lattice_astar(lattice, also, lo, hi, s, g, nullptr, 0, nullptr, &memory);
     }
     if (lo == full_lo && hi == full_hi) break;
   }

@@ -134,6 +134,47 @@ TEST(LatticeSearch, AStarFindsShortestPathsInRandomWorlds) {
   EXPECT_GT(from_start, 8);
 }
 
+// One memory reused by search after search (as each thread's is in SafeSpace) gives the very
+// paths that fresh memory gives: boxes that grow and shrink, searches cut off by a pop limit in
+// between (they leave cells of their own stamp behind), and the stamp's wrap-around.
+TEST(LatticeSearch, ReusedMemoryGivesTheSamePathsAsFreshMemory) {
+  std::mt19937_64 rng(23);
+  detail::AstarScratch memory;
+  int found = 0, cut = 0;
+  for (int world = 0; world < 40; ++world) {
+    const int side = 8 + static_cast<int>(rng() % 18);
+    VoxelGrid blocked(Aabb{Vec3::Zero(), Vec3::Constant(side - 0.5)}, 1.0, 0.0);
+    std::bernoulli_distribution wall(0.3);
+    for (int z = 0; z < side; ++z)
+      for (int y = 0; y < side; ++y)
+        for (int x = 0; x < side; ++x)
+          if (wall(rng)) blocked.set({x, y, z}, 1);
+    std::uniform_int_distribution<int> at(0, side - 1);
+    if (world == 20) memory.stamp = (1u << 24) - 3;  // the next searches cross the wrap-around
+    for (int q = 0; q < 6; ++q) {
+      const Index3 s(at(rng), at(rng), at(rng)), g(at(rng), at(rng), at(rng));
+      // Sometimes a window around the ends, else the grid with its rim.
+      Index3 lo = -Index3::Ones(), hi = blocked.dims();
+      if (q % 2 == 1) {
+        lo = (s.cwiseMin(g) - Index3::Constant(2)).cwiseMax(lo);
+        hi = (s.cwiseMax(g) + Index3::Constant(2)).cwiseMin(hi);
+      }
+      const long limit = q % 3 == 2 ? 40 : 0;
+      bool over_fresh = false, over_reused = false;
+      const std::vector<Index3> fresh = detail::lattice_astar(blocked, nullptr, lo, hi, s, g, nullptr, limit, &over_fresh);
+      const std::vector<Index3> reused =
+          detail::lattice_astar(blocked, nullptr, lo, hi, s, g, nullptr, limit, &over_reused, &memory);
+      ASSERT_EQ(reused, fresh) << "world " << world << " query " << q;
+      ASSERT_EQ(over_reused, over_fresh) << "world " << world << " query " << q;
+      found += !fresh.empty();
+      cut += over_fresh;
+    }
+  }
+  EXPECT_LT(memory.stamp, 1000u);  // it wrapped
+  EXPECT_GT(found, 60);
+  EXPECT_GT(cut, 10);
+}
+
 TEST(LatticeSearch, EnclosureCountsTheDirectionsThatMeetABlockedCell) {
   VoxelGrid blocked(Aabb{Vec3::Zero(), Vec3(20.5, 20.5, 20.5)}, 1.0, 0.0);
   const Index3 c(10, 10, 10);

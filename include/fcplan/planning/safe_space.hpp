@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <vector>
@@ -33,6 +34,7 @@ class SafeSpace {
   // Keeps references to the map's grids (the map must outlive this object); no copy of them is
   // made unless the internal grid lies on another lattice.
   explicit SafeSpace(const VoxelMap& map);
+  ~SafeSpace();
   SafeSpace(const SafeSpace&) = delete;
   SafeSpace& operator=(const SafeSpace&) = delete;
 
@@ -98,6 +100,9 @@ class SafeSpace {
   mutable std::atomic<bool> have_components_{false};
   mutable LargeVector<std::int32_t> component_;  // per voxel; -1 blocked; 0 the outer component
   mutable std::atomic<int> long_searches_{0};
+  // Per thread, the memory its searches reuse (detail::AstarScratch).
+  struct SearchMemory;
+  std::unique_ptr<SearchMemory> search_memory_;
 };
 
 }  // namespace fcplan
