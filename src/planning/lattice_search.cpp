@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <queue>
 #include <string>
 
 #include "fcplan/core/error.hpp"
@@ -59,50 +58,78 @@ struct Open {
   bool operator>(const Open& o) const { return key != o.key ? key > o.key : cell > o.cell; }
 };
 
-// The search box: [lo, hi] with a one-cell blocked rim, its cells' blocked flags in a local byte
-// array so that every neighbour test is one read at a precomputed offset; the moves' offsets and
-// the neighbourhood bits each needs free.
+// The open list: a 4-ary min-heap under Open's order, so it pops exactly what a binary heap
+// (std::priority_queue) would, in the same order; half as many levels, and a node's children
+// lie side by side in memory.
+class OpenList {
+ public:
+  OpenList() { heap_.reserve(1024); }
+  bool empty() const { return heap_.empty(); }
+  const Open& top() const { return heap_.front(); }
+  void push(const Open& e) {
+    std::size_t i = heap_.size();
+    heap_.push_back(e);
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / kArity;
+      if (!(heap_[parent] > e)) break;
+      heap_[i] = heap_[parent];
+      i = parent;
+    }
+    heap_[i] = e;
+  }
+  void pop() {
+    const Open last = heap_.back();
+    heap_.pop_back();
+    const std::size_t n = heap_.size();
+    if (n == 0) return;
+    std::size_t i = 0;
+    while (true) {
+      const std::size_t first = kArity * i + 1;
+      if (first >= n) break;
+      std::size_t least = first;
+      for (std::size_t c = first + 1; c < std::min(first + kArity, n); ++c)
+        if (heap_[least] > heap_[c]) least = c;
+      if (!(last > heap_[least])) break;
+      heap_[i] = heap_[least];
+      i = least;
+    }
+    heap_[i] = last;
+  }
+
+ private:
+  static constexpr std::size_t kArity = 4;
+  std::vector<Open> heap_;
+};
+
+// The search box: [lo, hi] with a one-cell blocked rim, its cells' blocked flags in a byte array
+// (the scratch's) so that every neighbour test is one read at a precomputed offset; the moves'
+// offsets and the neighbourhood bits each needs free. A row of the box (fixed y and z) is copied
+// from the grid the first time a search reads it: a search reads a few hundred of the box's
+// thousands of rows (on MBS the full copies were ~15 % of A*'s time).
 struct SearchBox {
-  Index3 base, dims;
+  Index3 base, dims, lo, hi, s, g;
   long sy = 0, sz = 0;
-  std::size_t n = 0;
-  LargeVector<std::uint8_t> occ;
+  std::size_t n = 0, rows = 0;
+  const VoxelGrid& blocked;
+  const VoxelGrid* also_blocked;
+  std::uint8_t* occ = nullptr;         // per cell, valid where its row is
+  std::uint32_t* row_stamp = nullptr;  // per row: the search's stamp once copied
+  std::uint32_t stamp = 0;
   std::vector<long> step_off;
   std::vector<std::uint32_t> needs;
 
-  SearchBox(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo, const Index3& hi,
-            const Index3& s, const Index3& g)
-      : base(lo - Index3::Ones()), dims(hi - lo + Index3::Constant(3)) {
+  SearchBox(const VoxelGrid& blocked_, const VoxelGrid* also, const Index3& lo_, const Index3& hi_, const Index3& s_,
+            const Index3& g_)
+      : base(lo_ - Index3::Ones()), dims(hi_ - lo_ + Index3::Constant(3)), lo(lo_), hi(hi_), s(s_), g(g_),
+        blocked(blocked_), also_blocked(also) {
     const double count = double(dims.x()) * dims.y() * dims.z();
     if (count > 4.0e8)
       throw PlanningError("path search box of " + std::to_string(dims.x()) + " x " + std::to_string(dims.y()) + " x " +
                           std::to_string(dims.z()) + " voxels is too large; raise scene.map_resolution_m");
     n = static_cast<std::size_t>(count);
+    rows = static_cast<std::size_t>(dims.y()) * dims.z();
     sy = dims.x();
     sz = static_cast<long>(dims.x()) * dims.y();
-    // The rim blocked, the inside free, then the grid's rows copied in (outside the grid is free).
-    occ.assign(n, 0);
-    for (int z = base.z(); z < base.z() + dims.z(); ++z)
-      for (int y = base.y(); y < base.y() + dims.y(); ++y) {
-        const bool rim_row = z == base.z() || z == hi.z() + 1 || y == base.y() || y == hi.y() + 1;
-        const std::size_t row = cell_of({base.x(), y, z});
-        if (rim_row) {
-          std::fill_n(occ.begin() + static_cast<std::ptrdiff_t>(row), dims.x(), std::uint8_t{1});
-          continue;
-        }
-        occ[row] = occ[row + dims.x() - 1] = 1;
-        const Index3& gd = blocked.dims();
-        if (y < 0 || y >= gd.y() || z < 0 || z >= gd.z()) continue;
-        const int x0 = std::max(lo.x(), 0), x1 = std::min(hi.x(), gd.x() - 1);
-        if (x0 > x1) continue;
-        const std::size_t from_cell = blocked.linear({x0, y, z}), to_cell = cell_of({x0, y, z});
-        for (int k = 0; k <= x1 - x0; ++k) {
-          occ[to_cell + k] = blocked.data()[from_cell + k];
-          if (also_blocked) occ[to_cell + k] |= also_blocked->data()[from_cell + k];
-        }
-      }
-    occ[cell_of(s)] = 0;
-    occ[cell_of(g)] = 0;
     // A cell's 3 x 3 x 3 neighbourhood as 27 bits, bit (dz+1)*9 + (dy+1)*3 + (dx+1) set where
     // blocked; a move is allowed when none of the bits of its target and swept cells is set (the
     // same test as reading those cells one by one). Moves are symmetric: the move back spans the
@@ -117,6 +144,36 @@ struct SearchBox {
       for (const Index3& e : all[m].swept) needs[m] |= 1u << bit_of(e);
     }
   }
+  // The row holding cell c, copied in if this search has not yet: the rim blocked, the inside
+  // free, the grid's cells over it (outside the grid is free), s and g free.
+  void ensure_row_of(std::size_t c) const {
+    const std::size_t r = c / static_cast<std::size_t>(sy);
+    if (row_stamp[r] == stamp) return;
+    row_stamp[r] = stamp;
+    const int y = static_cast<int>(r % static_cast<std::size_t>(dims.y())) + base.y();
+    const int z = static_cast<int>(r / static_cast<std::size_t>(dims.y())) + base.z();
+    std::uint8_t* row = occ + r * static_cast<std::size_t>(sy);
+    if (z == base.z() || z == hi.z() + 1 || y == base.y() || y == hi.y() + 1) {
+      std::fill_n(row, dims.x(), std::uint8_t{1});
+      return;
+    }
+    std::fill_n(row, dims.x(), std::uint8_t{0});
+    row[0] = row[dims.x() - 1] = 1;
+    const Index3& gd = blocked.dims();
+    if (y >= 0 && y < gd.y() && z >= 0 && z < gd.z()) {
+      const int x0 = std::max(lo.x(), 0), x1 = std::min(hi.x(), gd.x() - 1);
+      if (x0 <= x1) {
+        const std::size_t from_cell = blocked.linear({x0, y, z});
+        std::uint8_t* to = row + (x0 - base.x());
+        for (int k = 0; k <= x1 - x0; ++k) {
+          to[k] = blocked.data()[from_cell + k];
+          if (also_blocked) to[k] |= also_blocked->data()[from_cell + k];
+        }
+      }
+    }
+    if (s.y() == y && s.z() == z) row[s.x() - base.x()] = 0;
+    if (g.y() == y && g.z() == z) row[g.x() - base.x()] = 0;
+  }
   std::size_t cell_of(const Index3& i) const {
     return static_cast<std::size_t>((i.z() - base.z()) * sz + (i.y() - base.y()) * sy + (i.x() - base.x()));
   }
@@ -128,7 +185,9 @@ struct SearchBox {
     std::uint32_t mask = 0;
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy) {
-        const std::uint8_t* row = occ.data() + (static_cast<long>(c) + dz * sz + dy * sy - 1);
+        const std::size_t centre = static_cast<std::size_t>(static_cast<long>(c) + dz * sz + dy * sy);
+        ensure_row_of(centre);
+        const std::uint8_t* row = occ + (centre - 1);
         const std::uint32_t three = row[0] | (row[1] << 1) | (row[2] << 2);  // bytes are 0 or 1
         mask |= three << ((dz + 1) * 9 + (dy + 1) * 3);
       }
@@ -142,20 +201,27 @@ constexpr std::uint8_t kNoMove = 0xff;
 std::vector<Index3> search_from(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
                                 const Index3& hi, const Index3& s, const Index3& g, long pop_limit, bool& over_limit,
                                 AstarScratch& scratch) {
-  const SearchBox box(blocked, also_blocked, lo, hi, s, g);
+  SearchBox box(blocked, also_blocked, lo, hi, s, g);
   const std::vector<Move>& all = moves();
   constexpr float kInf = std::numeric_limits<float>::infinity();
   constexpr std::uint32_t kStamps = 1u << 24;
-  if (scratch.word.size() < box.n) {
-    scratch.cost.resize(box.n);
-    scratch.word.assign(box.n, 0);
+  if (scratch.word.size() < box.n || scratch.row_stamp.size() < box.rows) {
+    const std::size_t n = std::max(box.n, scratch.word.size()), rows = std::max(box.rows, scratch.row_stamp.size());
+    scratch.cost.resize(n);
+    scratch.occ.resize(n);
+    scratch.word.assign(n, 0);
+    scratch.row_stamp.assign(rows, 0);
     scratch.stamp = 0;
   }
   if (++scratch.stamp == kStamps) {
     std::fill(scratch.word.begin(), scratch.word.end(), 0u);
+    std::fill(scratch.row_stamp.begin(), scratch.row_stamp.end(), 0u);
     scratch.stamp = 1;
   }
   const std::uint32_t stamp = scratch.stamp;
+  box.occ = scratch.occ.data();
+  box.row_stamp = scratch.row_stamp.data();
+  box.stamp = stamp;
   float* const cost = scratch.cost.data();
   std::uint32_t* const word = scratch.word.data();
   // The move that reached cell c (bit 7 set = closed), kNoMove when this search has not reached it.
@@ -167,7 +233,7 @@ std::vector<Index3> search_from(const VoxelGrid& blocked, const VoxelGrid* also_
   const auto open_entry = [](float f, float h, std::size_t cell) {
     return Open{order_bits(f) << 32 | order_bits(h), static_cast<std::uint32_t>(cell)};
   };
-  std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
+  OpenList open;
   const auto h_of = [&](const Index3& i) { return octile(i.x() - g.x(), i.y() - g.y(), i.z() - g.z()); };
   const std::size_t start = box.cell_of(s), goal = box.cell_of(g);
   cost[start] = 0.0f;

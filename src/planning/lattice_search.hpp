@@ -10,14 +10,18 @@
 namespace fcplan::detail {
 
 // Memory that lattice_astar reuses from one search to the next: per cell of the search box its
-// cost and a word holding the search's stamp and the move that reached it. A cell counts as
-// unreached unless its stamp is the current search's, so a search touches only the cells it
-// reaches instead of filling its whole box (on MBS the fills were ~30 % of A*'s time: boxes of
-// ~180,000 cells for searches of ~1,400). Not for two searches at once: one per thread.
+// cost, a word holding the search's stamp and the move that reached it, and its blocked flag. A
+// cell counts as unreached unless its stamp is the current search's, and a row's flags are copied
+// from the grid when the search first reads them, so a search touches only the cells it reaches
+// and their neighbours instead of filling its whole box (on MBS the fills and copies were ~45 %
+// of A*'s time: boxes of ~180,000 cells for searches of ~1,400). Not for two searches at once:
+// one per thread.
 struct AstarScratch {
   LargeVector<float> cost;
-  LargeVector<std::uint32_t> word;  // stamp << 8 | move (bit 7: closed)
-  std::uint32_t stamp = 0;          // the last search's, below 2^24
+  LargeVector<std::uint32_t> word;       // stamp << 8 | move (bit 7: closed)
+  LargeVector<std::uint8_t> occ;         // the box's blocked flags, row by row as the search reads them
+  LargeVector<std::uint32_t> row_stamp;  // per row of the box: the stamp of the search that copied it
+  std::uint32_t stamp = 0;               // the last search's, below 2^24
 };
 
 // The cells of a shortest 26-connected path from s to g that stays inside the box [lo, hi] and off

@@ -134,9 +134,10 @@ TEST(LatticeSearch, AStarFindsShortestPathsInRandomWorlds) {
   EXPECT_GT(from_start, 8);
 }
 
-// One memory reused by search after search (as each thread's is in SafeSpace) gives the very
-// paths that fresh memory gives: boxes that grow and shrink, searches cut off by a pop limit in
-// between (they leave cells of their own stamp behind), and the stamp's wrap-around.
+// One memory reused by search after search (as each thread's is in SafeSpace: cells and rows of
+// blocked flags stamped per search) gives the very paths that fresh memory gives: boxes that grow
+// and shrink, searches cut off by a pop limit in between (they leave cells and rows of their own
+// stamp behind), and the stamp's wrap-around.
 TEST(LatticeSearch, ReusedMemoryGivesTheSamePathsAsFreshMemory) {
   std::mt19937_64 rng(23);
   detail::AstarScratch memory;
