@@ -10,11 +10,9 @@
 namespace fcplan {
 
 LazyCover::LazyCover(const VisibilityModel& visibility, double tolerance, int batch, bool stop_early)
-    : visibility_(visibility), units_(visibility.units()), tolerance_(std::clamp(tolerance, 0.0, 0.5)),
+    : visibility_(visibility), units_(visibility.units()), live_(visibility), tolerance_(std::clamp(tolerance, 0.0, 0.5)),
       batch_(std::max(1, batch)), stop_early_(stop_early) {
   covered_.assign(units_.size(), 0);
-  uncovered_weight_.resize(units_.size());
-  for (std::size_t u = 0; u < units_.size(); ++u) uncovered_weight_[u] = units_.weight(u);
   credit_before_.push_back(0);
 }
 
@@ -38,7 +36,7 @@ std::uint64_t LazyCover::refreshed_bound(int i) const {
   for (std::size_t p = stamp_[i]; p < picks_.size(); ++p)
     if (overlaps(credit_box_[p])) to_test += credited_[p].size();
   constexpr std::size_t kRecountAbove = 1000;
-  if (to_test > kRecountAbove) return visibility_.frustum_weight(c.pose, uncovered_weight_);
+  if (to_test > kRecountAbove) return visibility_.frustum_weight(c.pose, live_);
   const FrustumTest test(visibility_.camera(), f, c.pose.position);
   std::uint64_t bound = key_[i];
   for (std::size_t p = stamp_[i]; p < picks_.size(); ++p)
@@ -62,7 +60,7 @@ void LazyCover::add(const std::vector<Pose>& poses, const std::vector<int>& subs
   picked_.resize(pool_.size(), 0);
   std::vector<std::uint64_t> bound(poses.size());
   tbb::parallel_for(std::size_t{0}, poses.size(),
-                    [&](std::size_t k) { bound[k] = visibility_.frustum_weight(poses[k], uncovered_weight_); });
+                    [&](std::size_t k) { bound[k] = visibility_.frustum_weight(poses[k], live_); });
   for (std::size_t k = 0; k < poses.size(); ++k) push(static_cast<int>(first + k), bound[k]);
 }
 
@@ -73,7 +71,6 @@ void LazyCover::pick(int i) {
   for (std::uint32_t u : pool_[i].seen)
     if (!covered_[u]) {
       covered_[u] = 1;
-      uncovered_weight_[u] = 0;
       covered_points_ += units_.weight(u);
       credit.push_back(u);
     }
@@ -88,6 +85,7 @@ void LazyCover::pick(int i) {
     box.max = box.max.cwiseMax(p);
   }
   credit_box_.push_back(box);
+  live_.remove(credit);
   credit_before_.push_back(credit_before_.back() + credit.size());
   credited_.push_back(std::move(credit));
 }
@@ -134,7 +132,7 @@ std::uint64_t LazyCover::evaluate(int i, std::uint64_t threshold, long long& wal
   UnitSet& pending = pending_[i];
   std::uint64_t seen = 0, rest = 0;
   if (state_[i] == kBounded) {
-    pending = visibility_.units_in_view(c.pose, &covered_);
+    pending = visibility_.units_in_view(c.pose, live_);
     order_walks(c.pose, pending);
   } else {
     std::erase_if(pending, [&](std::uint32_t u) { return covered_[u] != 0; });

@@ -1,5 +1,7 @@
 #include "fcplan/viewpoints/visibility_sets.hpp"
 
+#include <algorithm>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -122,7 +124,8 @@ Aabb VisibilityModel::frustum_box(const CameraFrame& f, const Vec3& eye) const {
 }
 
 template <class Visit>
-void VisibilityModel::for_cells_in_frustum(const CameraFrame& f, const Vec3& eye, Visit&& visit) const {
+void VisibilityModel::for_cells_in_frustum(const CameraFrame& f, const Vec3& eye, Visit&& visit,
+                                           const LiveUnits* live) const {
   const double range = camera_.max_range();
   const Aabb box = frustum_box(f, eye);
   Index3 clo, chi;
@@ -134,7 +137,7 @@ void VisibilityModel::for_cells_in_frustum(const CameraFrame& f, const Vec3& eye
       for (int x = clo.x(); x <= chi.x(); ++x) {
         const Index3 c(x, y, z);
         const std::size_t cl = units_.cell_linear(c);
-        const std::uint32_t first = units_.cell_begin(cl), last = units_.cell_end(cl);
+        const std::uint32_t first = units_.cell_begin(cl), last = live ? first + live->live(cl) : units_.cell_end(cl);
         if (first == last) continue;
         const Vec3 bmin = units_.cell_min(c), bmax = bmin + Vec3::Constant(cs);
         if (box_distance_sq(eye, bmin, bmax) > range * range || !planes.may_touch(eye, bmin, bmax)) continue;
@@ -188,15 +191,70 @@ UnitSet VisibilityModel::visible_units(const Pose& pose, const std::vector<char>
   return seen;
 }
 
-std::uint64_t VisibilityModel::frustum_weight(const Pose& pose, const std::vector<double>& weights) const {
+UnitSet VisibilityModel::units_in_view(const Pose& pose, const LiveUnits& live) const {
+  const CameraFrame f = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
+  const FrustumTest test(camera_, f, pose.position);
+  const WeightedPoints& s = live.slots();
+  UnitSet in_view;
+  for_cells_in_frustum(
+      f, pose.position,
+      [&](std::uint32_t first, std::uint32_t last) {
+        for (std::uint32_t k = first; k < last; ++k)
+          if (test.holds(s.x[k], s.y[k], s.z[k])) in_view.push_back(live.unit(k));
+      },
+      &live);
+  return in_view;
+}
+
+std::uint64_t VisibilityModel::frustum_weight(const Pose& pose, const LiveUnits& live) const {
   const CameraFrame f = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
   const FrustumTest test(camera_, f, pose.position);
   std::uint64_t sum = 0;
-  for_cells_in_frustum(f, pose.position, [&](std::uint32_t first, std::uint32_t last) {
-    sum += test.weight_in_view(reps_.x.data() + first, reps_.y.data() + first, reps_.z.data() + first,
-                               weights.data() + first, last - first);
-  });
+  for_cells_in_frustum(
+      f, pose.position,
+      [&](std::uint32_t first, std::uint32_t last) { sum += live.slots().weight_in_view(test, first, last); }, &live);
   return sum;
+}
+
+LiveUnits::LiveUnits(const VisibilityModel& visibility) : units_(visibility.units()) {
+  const std::size_t cells = static_cast<std::size_t>(units_.cell_dims().prod());
+  live_.resize(cells);
+  cell_of_.resize(units_.size());
+  for (std::size_t c = 0; c < cells; ++c) {
+    live_[c] = units_.cell_end(c) - units_.cell_begin(c);
+    for (std::uint32_t u = units_.cell_begin(c); u < units_.cell_end(c); ++u) cell_of_[u] = static_cast<std::uint32_t>(c);
+  }
+  for (std::uint32_t u = 0; u < units_.size(); ++u) {
+    slots_.push_back(visibility.rep_point(u), units_.weight(u));
+    unit_.push_back(u);
+  }
+  gone_.assign(units_.size(), 0);
+}
+
+void LiveUnits::remove(const UnitSet& gone) {
+  touched_.clear();
+  for (std::uint32_t u : gone) {
+    gone_[u] = 1;
+    touched_.push_back(cell_of_[u]);
+  }
+  std::sort(touched_.begin(), touched_.end());
+  touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
+  for (const std::size_t c : touched_) {  // stable: the live units keep their order
+    const std::uint32_t first = units_.cell_begin(c), last = first + live_[c];
+    std::uint32_t kept = first;
+    for (std::uint32_t k = first; k < last; ++k) {
+      if (gone_[unit_[k]]) continue;
+      if (kept != k) {
+        slots_.x[kept] = slots_.x[k];
+        slots_.y[kept] = slots_.y[k];
+        slots_.z[kept] = slots_.z[k];
+        slots_.w[kept] = slots_.w[k];
+        unit_[kept] = unit_[k];
+      }
+      ++kept;
+    }
+    live_[c] = kept - first;
+  }
 }
 
 std::vector<UnitSet> VisibilityModel::visible_units(const std::vector<Pose>& poses) const {

@@ -169,6 +169,41 @@ struct OccludedWorld {
   }
 };
 
+// The live units against brute force: after removals in random batches, a pose's bound is the
+// sum of the points of the live units in its view, and its in-view list is the one that marking
+// the removed units as skipped gives.
+TEST(LiveUnits, BoundsAndInViewListsSkipExactlyTheRemovedUnits) {
+  const OccludedWorld world;
+  const SurfaceUnits& units = world.units;
+  const VisibilityModel visibility(world.points, units, world.occlusion, world.camera);
+  LiveUnits live(visibility);
+  std::vector<char> removed(units.size(), 0);
+  std::mt19937_64 rng(5);
+  std::uint64_t in_view_points = 0;
+  for (int round = 0; round < 6; ++round) {
+    for (std::size_t k = 0; k < world.poses.size(); k += 7) {
+      const Pose& pose = world.poses[k];
+      const CameraFrame f = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
+      std::uint64_t expected = 0;
+      for (std::uint32_t u = 0; u < units.size(); ++u)
+        if (!removed[u] && world.camera.in_frustum(f, pose.position, world.points[units.rep(u)])) expected += units.weight(u);
+      ASSERT_EQ(visibility.frustum_weight(pose, live), expected) << "round " << round << " pose " << k;
+      ASSERT_EQ(visibility.units_in_view(pose, live), visibility.units_in_view(pose, &removed))
+          << "round " << round << " pose " << k;
+      in_view_points += expected;
+    }
+    // A batch of removals, in no particular order (a pick's credit is ascending; the cover's
+    // later ones need not be).
+    UnitSet gone;
+    for (std::uint32_t u = 0; u < units.size(); ++u)
+      if (!removed[u] && rng() % 4 == 0) gone.push_back(u);
+    std::shuffle(gone.begin(), gone.end(), rng);
+    for (std::uint32_t u : gone) removed[u] = 1;
+    live.remove(gone);
+  }
+  EXPECT_GT(in_view_points, 10000u);
+}
+
 // The lazy cover must pick exactly what the plain greedy picks.
 TEST(LazyCover, EachPickHasTheLargestExactGainOfItsTurn) {
   const OccludedWorld world;

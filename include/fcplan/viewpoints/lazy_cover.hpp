@@ -94,6 +94,7 @@ class LazyCover {
 
   const VisibilityModel& visibility_;
   const SurfaceUnits& units_;
+  LiveUnits live_;  // the units not yet covered, for bounds and in-view lists
   double tolerance_;
   int batch_;
   std::vector<Candidate> pool_;
@@ -109,7 +110,6 @@ class LazyCover {
   std::vector<std::size_t> credit_before_;    // per pick + 1: units credited before it
   std::vector<std::uint64_t> gains_;
   std::vector<char> covered_;
-  std::vector<double> uncovered_weight_;  // per unit: its points, 0 once covered
   WeightedPoints credit_points_;          // the credited units of every pick, pick by pick
   std::uint64_t covered_points_ = 0;
   bool stop_early_;

@@ -59,6 +59,8 @@ struct WeightedPoints : PointArrays {
   }
 };
 
+class LiveUnits;
+
 class VisibilityModel {
  public:
   VisibilityModel(const std::vector<Vec3>& points, const SurfaceUnits& units, const SparseOccupancy& occlusion,
@@ -78,9 +80,11 @@ class VisibilityModel {
   // of occluders (clear[k] = 1), the occlusion test of visible_units. Long lists are split among
   // the cores; each answer has its own slot, so the result does not depend on the thread count.
   void lines_of_sight(const Vec3& eye, const std::uint32_t* units, std::size_t n, char* clear) const;
-  // An upper bound of what `pose` can add: the sum over the units in its frustum and range
-  // (occlusion not tested) of `weights` (per unit; a covered unit's is 0).
-  std::uint64_t frustum_weight(const Pose& pose, const std::vector<double>& weights) const;
+  // The same, over the units of `live` only: the same list as with `skip` marking the rest.
+  UnitSet units_in_view(const Pose& pose, const LiveUnits& live) const;
+  // An upper bound of what `pose` can add: the points of the units of `live` in its frustum and
+  // range (occlusion not tested).
+  std::uint64_t frustum_weight(const Pose& pose, const LiveUnits& live) const;
   // Unit u's representative point.
   const Vec3& rep_point(std::uint32_t u) const { return points_[units_.rep(u)]; }
   // Whether unit u is seen from `pose`.
@@ -98,15 +102,41 @@ class VisibilityModel {
   void for_units_in_frustum(const CameraFrame& frame, const Vec3& eye, const std::vector<char>* skip,
                             Visit&& visit) const;
 
-  // Calls visit(first, last) for the unit ranges of the coarse cells that may meet the frustum.
+  // Calls visit(first, last) for the unit ranges of the coarse cells that may meet the frustum;
+  // with `live`, the ranges of their live slots, and only for cells with any.
   template <class Visit>
-  void for_cells_in_frustum(const CameraFrame& frame, const Vec3& eye, Visit&& visit) const;
+  void for_cells_in_frustum(const CameraFrame& frame, const Vec3& eye, Visit&& visit,
+                            const LiveUnits* live = nullptr) const;
 
   const std::vector<Vec3>& points_;
   const SurfaceUnits& units_;
   PointArrays reps_;  // per unit: its representative point
   const SparseOccupancy& occlusion_;
   Camera camera_;
+};
+
+// The units not yet covered, packed cell by cell: cell c's unit slots [units.cell_begin(c),
+// units.cell_begin(c) + live(c)) hold its live units in ascending order, their representative
+// points and weights side by side (sums over them stay vectorised). The greedy cover's bounds and
+// in-view lists then skip covered units and cells with none left: about half the units a bound
+// used to test on Pipe and MBS were covered.
+class LiveUnits {
+ public:
+  explicit LiveUnits(const VisibilityModel& visibility);
+  // Removes these units (any order; each at most once, and live) and repacks their cells.
+  void remove(const UnitSet& gone);
+  std::uint32_t live(std::size_t cell) const { return live_[cell]; }
+  const WeightedPoints& slots() const { return slots_; }
+  std::uint32_t unit(std::size_t slot) const { return unit_[slot]; }
+
+ private:
+  const SurfaceUnits& units_;
+  WeightedPoints slots_;
+  std::vector<std::uint32_t> unit_;     // per slot: the unit it holds
+  std::vector<std::uint32_t> live_;     // per cell: its live units
+  std::vector<std::uint32_t> cell_of_;  // per unit: its cell
+  std::vector<char> gone_;              // per unit: removed
+  std::vector<std::size_t> touched_;    // scratch of remove()
 };
 
 }  // namespace fcplan
