@@ -83,9 +83,21 @@ int run_and_write(PlanRequest& rq) {
   PlannerConfig config = rq.config;
   config.scene.start_m -= offset;
   if (config.scene.has_ground) config.scene.ground_z_m -= offset.z();
-  const auto derived = fit_defaults_to_scene(config, rq.user_keys, bounds_of(cloud.points), spacing);
+  const auto derived = fit_defaults_to_scene(config, rq.user_keys, bounds_of(cloud.points), spacing, offset);
   for (const auto& d : derived) spdlog::info("derived {}", d);
   config.validate();
+  // What the run used, in the input frame: config.yaml and report.json's parameters, so that
+  // `fcplan plan CLOUD -c <plan>/config.yaml` plans the same again.
+  PlannerConfig used = config;
+  used.scene.start_m += offset;
+  if (used.scene.has_ground) used.scene.ground_z_m += offset.z();
+
+  // The plan folder: written to a temporary folder, moved into place only when complete. Made
+  // first, so that an --out that may not be replaced is refused before the run does its work.
+  std::vector<std::filesystem::path> inputs;
+  if (rq.input.format != "synthetic") inputs.emplace_back(rq.input_name);
+  if (rq.eval_cloud) inputs.emplace_back(rq.eval_name);
+  io::StagedDir dir(rq.out_dir, inputs);
 
   spdlog::info("{}: {} points, planning", rq.input_name, cloud.points.size());
   Plan plan = run_pipeline(cloud, config, PipelineOptions{rq.trajectory});
@@ -117,8 +129,6 @@ int run_and_write(PlanRequest& rq) {
                    metrics.path_length_m.value_or(0.0), metrics.execution_time_s.value_or(0.0));
   }
 
-  // The plan folder: written to a temporary folder, moved into place only when complete.
-  io::StagedDir dir(rq.out_dir);
   std::vector<io::ViewpointRow> vrows;
   for (const auto& v : plan.viewpoints.viewpoints) {
     io::ViewpointRow r{v.pose, v.subspace};
@@ -150,7 +160,7 @@ int run_and_write(PlanRequest& rq) {
   io::write_ply_lines(dir.path("skeleton.ply").string(), shifted(sk.vertices, offset), sk.edges, colours_of(vertex_branch));
   io::write_ply_points(dir.path("subspaces.ply").string(), shifted(cloud.points, offset),
                        colours_of(plan.decomposition.decomposition.subspace_of_point));
-  io::write_text_file(dir.path("config.yaml"), io::to_yaml(rq.config));
+  io::write_text_file(dir.path("config.yaml"), io::to_yaml(used));
 
   json report;
   report["schema_version"] = 1;
@@ -167,7 +177,7 @@ int run_and_write(PlanRequest& rq) {
                      {"warnings", rq.input.warnings}};
   report["eval_cloud"] = {{"path", rq.eval_cloud ? rq.eval_name : rq.input_name},
                           {"points", rq.eval_cloud ? eval_points.size() : cloud.points.size()}};
-  report["parameters"] = config_json(rq.config);
+  report["parameters"] = config_json(used);
   report["derived_parameters"] = derived;
   const auto& vr = plan.viewpoints;
   report["counts"] = {{"points", cloud.points.size()},

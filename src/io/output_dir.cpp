@@ -16,8 +16,10 @@ std::string random_suffix() {
 }
 }  // namespace
 
-StagedDir::StagedDir(fs::path final_dir) : final_(std::move(final_dir)) {
+StagedDir::StagedDir(fs::path final_dir, std::vector<fs::path> inputs)
+    : final_(std::move(final_dir)), inputs_(std::move(inputs)) {
   if (final_.filename().empty()) final_ = final_.parent_path();
+  check_replaceable(final_);
   const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
   std::error_code ec;
   fs::create_directories(parent, ec);
@@ -34,6 +36,27 @@ StagedDir::~StagedDir() {
   }
 }
 
+void StagedDir::check_replaceable(const fs::path& target) const {
+  std::error_code ec;
+  if (!fs::exists(target, ec)) return;
+  if (!fs::is_directory(target, ec)) throw InputError(target.string() + ": exists and is not a folder; choose another --out");
+  const fs::path where = fs::weakly_canonical(target, ec);
+  for (const fs::path& input : inputs_) {
+    const fs::path file = fs::weakly_canonical(input, ec);
+    if (ec) continue;
+    // `file` lies inside `where` when `where` is a prefix of it, element by element.
+    auto w = where.begin();
+    auto f = file.begin();
+    while (w != where.end() && f != file.end() && *w == *f) ++w, ++f;
+    if (w == where.end() && f != file.end())
+      throw InputError(input.string() + ": lies inside the output folder " + target.string() +
+                       ", which this run would replace as a whole; choose another --out, or move the file out");
+  }
+  if (fs::is_empty(target, ec) || fs::exists(target / "report.json", ec)) return;
+  throw InputError(target.string() + ": the folder exists and is not an fcplan output folder (it holds no report.json); "
+                   "a run replaces its output folder as a whole, so choose another --out, or empty or remove this folder");
+}
+
 void StagedDir::commit_as(const fs::path& other) {
   final_ = other;
   commit();
@@ -42,8 +65,8 @@ void StagedDir::commit_as(const fs::path& other) {
 void StagedDir::commit() {
   std::error_code ec;
   fs::path old;
+  check_replaceable(final_);
   if (fs::exists(final_)) {
-    if (!fs::is_directory(final_)) throw InputError(final_.string() + ": exists and is not a folder; choose another --out");
     old = final_.parent_path() / ("." + final_.filename().string() + ".old-" + random_suffix());
     fs::rename(final_, old, ec);
     if (ec) throw InputError(final_.string() + ": cannot move the previous output aside: " + ec.message());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace fcplan {
@@ -18,7 +19,7 @@ std::string describe(const std::string& key, double value, const std::string& wh
 }  // namespace
 
 std::vector<std::string> fit_defaults_to_scene(PlannerConfig& config, const std::set<std::string>& user_keys,
-                                               const Aabb& bounds, double spacing_m) {
+                                               const Aabb& bounds, double spacing_m, const Vec3& frame_offset) {
   std::vector<std::string> notes;
   const auto unset = [&](const std::string& key) { return !user_keys.count(key); };
   const double size = bounds.extent().maxCoeff();
@@ -61,8 +62,8 @@ std::vector<std::string> fit_defaults_to_scene(PlannerConfig& config, const std:
     const double z = config.scene.has_ground ? config.scene.ground_z_m + config.scene.ground_safe_height_m : bounds.min.z();
     config.scene.start_m = Vec3(0.5 * (bounds.min.x() + bounds.max.x()), bounds.min.y() - config.viewpoints.distance_m, z);
     std::ostringstream s;
-    s << "scene.start_m = [" << config.scene.start_m.x() << ", " << config.scene.start_m.y() << ", " << config.scene.start_m.z()
-      << "] (in front of the structure's -y face; set scene.start_m to where you take off)";
+    const Vec3 start = config.scene.start_m + frame_offset;
+    s << std::setprecision(10) << "scene.start_m = [" << start.x() << ", " << start.y() << ", " << start.z() << "] (in front of the structure's -y face; set scene.start_m to where you take off)";
     notes.push_back(s.str());
   }
   return notes;

@@ -1,16 +1,23 @@
 // Writing an output folder all at once: files go into a temporary sibling folder, which replaces
 // the final folder only on commit(). A run that fails (or throws) before commit() leaves any
 // earlier folder untouched and removes its own temporary folder.
+//
+// Replacing deletes the old folder as a whole, so only an fcplan output folder (one holding a
+// report.json) or an empty one is replaced, and never one that holds an input of the run: any
+// other existing folder is refused with an InputError, checked both on construction (before the
+// run does its work) and on commit.
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace fcplan::io {
 
 class StagedDir {
  public:
-  explicit StagedDir(std::filesystem::path final_dir);
+  // `inputs`: files the run reads, which must not lie inside the folder it replaces.
+  explicit StagedDir(std::filesystem::path final_dir, std::vector<std::filesystem::path> inputs = {});
   StagedDir(const StagedDir&) = delete;
   StagedDir& operator=(const StagedDir&) = delete;
   ~StagedDir();  // removes the temporary folder unless committed
@@ -26,7 +33,11 @@ class StagedDir {
   void commit_as(const std::filesystem::path& other);
 
  private:
+  // Throws InputError when `target` exists and may not be replaced (see above).
+  void check_replaceable(const std::filesystem::path& target) const;
+
   std::filesystem::path final_, tmp_;
+  std::vector<std::filesystem::path> inputs_;
   bool committed_ = false;
 };
 

@@ -14,8 +14,11 @@
 namespace fcplan {
 
 // Adjusts the fields of `config` that are not in `user_keys` ("section.field") and returns one
-// line per derived value saying what it was set to and why.
+// line per derived value saying what it was set to and why. `config` and `bounds` are in the
+// planner's frame; `frame_offset` is added to positions in the lines, so that they name the
+// values to set in the user's frame (the input cloud's: local + offset).
 std::vector<std::string> fit_defaults_to_scene(PlannerConfig& config, const std::set<std::string>& user_keys,
-                                               const Aabb& bounds, double spacing_m);
+                                               const Aabb& bounds, double spacing_m,
+                                               const Vec3& frame_offset = Vec3::Zero());
 
 }  // namespace fcplan
