@@ -63,7 +63,7 @@ std::vector<std::string> fit_defaults_to_scene(PlannerConfig& config, const std:
     config.scene.start_m = Vec3(0.5 * (bounds.min.x() + bounds.max.x()), bounds.min.y() - config.viewpoints.distance_m, z);
     std::ostringstream s;
     const Vec3 start = config.scene.start_m + frame_offset;
-    s << std::setprecision(10) << "scene.start_m = [" << start.x() << ", " << start.y() << ", " << start.z() << "] (in front of the structure's -y face; set scene.start_m to where you take off)";
+    s << std::fixed << std::setprecision(3) << "scene.start_m = [" << start.x() << ", " << start.y() << ", " << start.z() << "] (in front of the structure's -y face; set scene.start_m to where you take off)";
     notes.push_back(s.str());
   }
   return notes;
