@@ -305,7 +305,7 @@ def main():
                 print(f"bench: ablation {scene} {label}", file=sys.stderr)
                 reports, errors = bench_scene(cli, scene, 3, tmp, extra + ["--no-trajectory"])
                 s = summarise(reports)
-                row[label] = (s["to_path"]["median"], s["coverage_path_m"]["median"])
+                row[label] = (s["to_path"]["median"], s["coverage_path_m"]["median"], s["planning"]["median"])
             ablation[scene] = row
 
     scaling = [] if args.no_scaling else scaling_runs(cli, tmp)
@@ -329,15 +329,18 @@ def main():
     if ablation:
         md += ["", "## Ablation: Table II shape", "",
                "Computation to the coverage path (median of 3 runs) and coverage-path length (path.csv polyline) for no local refinement (NR), "
-               "the full hierarchical planner (FC) and one global tour over all viewpoints (GO); the paper's figures beside.", "",
-               "| scene | NR ms / m | FC ms / m | GO ms / m | GO time / FC time | FC path / GO path | paper NR / FC / GO |",
-               "| --- | --- | --- | --- | --- | --- | --- |"]
+               "the full hierarchical planner (FC) and one global tour over all viewpoints (GO); the paper's figures beside. "
+               "The modes share every stage before planning, so the planning stage's own ratio is shown too (not the issue's measure).", "",
+               "| scene | NR ms / m | FC ms / m | GO ms / m | GO time / FC time | GO planning / FC planning (ms) | FC path / GO path | paper NR / FC / GO |",
+               "| --- | --- | --- | --- | --- | --- | --- | --- |"]
         for scene, row in ablation.items():
             nr, fc, go = row["NR"], row["FC"], row["GO"]
             speed = f"{go[0] / fc[0]:.1f}x" if go[0] and fc[0] else "n/a"
             longer = f"{fc[1] / go[1]:.3f}" if go[1] and fc[1] else "n/a"
+            planning = (f"{go[2] / fc[2]:.1f}x ({fmt(go[2])} / {fmt(fc[2])})"
+                        if len(go) > 2 and go[2] and fc[2] else "n/a")
             p = PAPER_ABLATION[scene]
-            md.append(f"| {scene} | {fmt(nr[0])} / {fmt(nr[1])} | {fmt(fc[0])} / {fmt(fc[1])} | {fmt(go[0])} / {fmt(go[1])} | {speed} | {longer} | "
+            md.append(f"| {scene} | {fmt(nr[0])} / {fmt(nr[1])} | {fmt(fc[0])} / {fmt(fc[1])} | {fmt(go[0])} / {fmt(go[1])} | {speed} | {planning} | {longer} | "
                       f"{p[0][0]}/{p[0][1]}, {p[1][0]}/{p[1][1]}, {p[2][0]}/{p[2][1]} |")
     md += targets_table(results)
     if scaling:
