@@ -5,6 +5,9 @@
 // Limit checks are printed as warnings and written to mission_check.json beside the files.
 #include <spdlog/spdlog.h>
 
+#include <cmath>
+#include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "app.hpp"
@@ -24,7 +27,9 @@ namespace fs = std::filesystem;
 struct ExportFlags {
   std::string dir, origin, utm, offset, home, gimbal_range = "-90,30", autopilot = "px4", out;
   std::vector<std::string> formats;
-  double heading_deg = 90.0, takeoff_height_m = 2.5, hold_s = 1.0, speed_mps = 0.0;
+  double heading_deg = 90.0, takeoff_height_m = 2.5, hold_s = 1.0;
+  double speed_mps = std::numeric_limits<double>::quiet_NaN();  // NaN: not given
+  bool force = false;
   double acceptance_radius_m = 2.0, max_height_m = 120.0, max_leg_m = 1000.0;
   int max_items = 0;
   std::string kml_altitude = "relative", dji_drone = "67,0";
@@ -59,6 +64,22 @@ io::Georeference georeference(const ExportFlags& f, const io::PlanFolder& plan) 
     throw InputError("give exactly one of --origin LAT,LON,ALT (a local frame) or --utm ZONE (a cloud in UTM)");
   if (!f.origin.empty()) {
     const auto v = numbers(f.origin, 3, "--origin", "LAT,LON,ALT (degrees, degrees, ellipsoidal metres)");
+    // A local frame is metres from the origin; a plan of a georeferenced cloud (UTM, say) is in
+    // its input frame, hundreds of km away, and would be placed near a pole without a word.
+    double reach = 0.0;
+    for (const auto& w : plan.path) reach = std::max(reach, w.pose.position.head<2>().norm());
+    for (const auto& vp : plan.viewpoints) reach = std::max(reach, vp.pose.position.head<2>().norm());
+    constexpr double kLocalReach = 50000.0;
+    if (reach > kLocalReach) {
+      std::ostringstream m;
+      m << f.dir << ": the plan's coordinates reach " << std::fixed << std::setprecision(0) << reach / 1000.0
+        << " km from the origin of the local frame that --origin places";
+      if (plan.cloud_offset_m && plan.cloud_offset_m->head<2>().norm() > kLocalReach)
+        m << " (report.json: the cloud was offset by " << std::setprecision(1) << plan.cloud_offset_m->x() << ", "
+          << plan.cloud_offset_m->y() << ", " << plan.cloud_offset_m->z() << " m, a projected frame such as UTM)";
+      m << "; give --utm ZONE for a cloud in UTM coordinates, or plan a cloud in local metres";
+      throw InputError(m.str());
+    }
     return io::Georeference::local_tangent({v[0], v[1], v[2]}, f.heading_deg);
   }
   // Plan files may be in the recentred local frame (local + cloud offset = UTM) or already in the
@@ -79,9 +100,14 @@ io::Georeference georeference(const ExportFlags& f, const io::PlanFolder& plan) 
 io::MissionOptions mission_options(const ExportFlags& f, const io::PlanFolder& plan) {
   io::MissionOptions o;
   if (!f.home.empty()) o.home_m = vec3(f.home, "--home");
-  if (f.speed_mps > 0)
+  if (!std::isnan(f.speed_mps)) {
+    if (!(f.speed_mps > 0.0) || !std::isfinite(f.speed_mps))
+      throw InputError("--speed " + (std::ostringstream() << f.speed_mps).str() + ": the cruise speed must be above 0 m/s");
     o.speed_mps = f.speed_mps;
-  else if (plan.v_max_mps)
+    if (plan.v_max_mps && f.speed_mps > *plan.v_max_mps + 1e-9)
+      spdlog::warn("--speed {} m/s is above the {} m/s (limits.v_max_mps) the plan was checked at", f.speed_mps,
+                   *plan.v_max_mps);
+  } else if (plan.v_max_mps)
     o.speed_mps = *plan.v_max_mps;
   else {
     o.speed_mps = LimitsConfig{}.v_max_mps;
@@ -162,6 +188,15 @@ int run_export(const ExportFlags& f) {
     throw InputError("--kml-altitude \"" + f.kml_altitude + "\": expected relative or absolute");
 
   const io::PlanFolder plan = io::read_plan_folder(f.dir);
+  if (!plan.violations.empty()) {
+    std::string listed;
+    for (std::size_t k = 0; k < plan.violations.size() && k < 3; ++k) listed += (k ? "; " : "") + plan.violations[k];
+    if (!f.force)
+      throw InputError(f.dir + ": a rejected plan (report.json lists " + std::to_string(plan.violations.size()) +
+                       " violation(s): " + listed + "); its flight breaks the limits it was checked against. Re-plan "
+                       "(e.g. other limits or preset), or give --force to export it anyway");
+    spdlog::warn("--force: exporting a rejected plan: {}", listed);
+  }
   const io::Georeference georef = georeference(f, plan);
   const io::Mission mission = io::build_mission(plan, georef, mission_options(f, plan));
   spdlog::info("{} waypoints, {} viewpoints; {}", mission.waypoints.size(), plan.viewpoints.size(), mission.georeference);
@@ -212,6 +247,7 @@ void register_export(CLI::App& app) {
   cmd->add_option("--gimbal-pitch-range", f->gimbal_range, "The gimbal's pitch range MIN,MAX in degrees")->capture_default_str();
   cmd->add_option("--out", f->out, "Output file (one format only; default DIR/mission.plan|kmz|kml)");
   cmd->add_option("--speed", f->speed_mps, "Cruise speed m/s (default: limits.v_max_mps from report.json)");
+  cmd->add_flag("--force", f->force, "Export a rejected plan (one whose report.json lists violations) anyway");
   cmd->add_option("--takeoff-height", f->takeoff_height_m, "Vertical climb above home before the first leg, m")->capture_default_str();
   cmd->add_option("--hold", f->hold_s, "Hover at each viewpoint before the photo, s")->capture_default_str();
   cmd->add_option("--max-items", f->max_items, "Mission items the controller accepts (default: PX4 500, ArduPilot 700)");

@@ -80,6 +80,9 @@ PlanFolder read_plan_folder(const std::filesystem::path& dir) {
     plan.v_max_mps = report_param(r, "limits", "v_max_mps");
     plan.yaw_rate_max_radps = report_param(r, "limits", "yaw_rate_max_radps");
     plan.cloud_offset_m = report_offset(r);
+    if (r.contains("violations") && r["violations"].is_array())
+      for (const auto& v : r["violations"])
+        plan.violations.push_back(v.is_string() ? v.get<std::string>() : v.dump());
   }
   return plan;
 }

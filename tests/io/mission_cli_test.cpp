@@ -157,5 +157,43 @@ TEST(MissionCli, UtmPlanInTheInputFrameGetsNoOffset) {
   EXPECT_NEAR(home[1].get<double>(), 44.3986, 0.001);
 }
 
+// A UTM plan given --origin (a local frame) would be placed thousands of km away, near a pole:
+// refused, naming the offset and --utm. Nothing is written.
+TEST(MissionCli, UtmPlanWithALocalOriginIsRefused) {
+  const auto dir = test::temp_dir("cli-utm-origin");
+  auto plan = test::ring_plan();
+  for (auto& v : plan.viewpoints) v.pose.position += Vec3(444000.0, 3684000.0, 100.0);
+  for (auto& w : plan.path) w.pose.position += Vec3(444000.0, 3684000.0, 100.0);
+  test::write_plan(dir, plan, R"({"cloud": {"offset_m": [444000.0, 3684000.0, 100.0]}})");
+  const auto r = run(dir.string() + " --origin 47.3977,8.5456,488 --format qgc", dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--utm ZONE"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("444000.0"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "mission.plan"));
+  // The same plan in local metres exports.
+  test::write_plan(dir, test::ring_plan(), R"({"cloud": {"offset_m": [444000.0, 3684000.0, 100.0]}})");
+  EXPECT_EQ(run(dir.string() + " --origin 47.3977,8.5456,488 --format qgc", dir).code, 0);
+}
+
+// A rejected plan (report.json lists violations) is not exported unless --force says so.
+TEST(MissionCli, RejectedPlanNeedsForce) {
+  const auto dir = test::temp_dir("cli-rejected");
+  test::write_plan(dir, test::ring_plan(), R"({"violations": ["speed 3.1 m/s above limits.v_max_mps 2.0 m/s"]})");
+  auto r = run(dir.string() + " --origin 47.3977,8.5456,488 --format qgc", dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("rejected plan"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("speed 3.1 m/s"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "mission.plan"));
+  r = run(dir.string() + " --origin 47.3977,8.5456,488 --format qgc --force", dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("exporting a rejected plan"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "mission.plan"));
+  // --speed must be positive when given; above the plan's limit it warns.
+  r = run(dir.string() + " --origin 47.3977,8.5456,488 --format qgc --force --speed 0", dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--speed 0"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace fcplan

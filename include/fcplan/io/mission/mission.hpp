@@ -28,6 +28,8 @@ struct PlanFolder {
   std::optional<double> v_max_mps;       // report.json: parameters used, limits.v_max_mps
   std::optional<double> yaw_rate_max_radps;  // report.json: limits.yaw_rate_max_radps
   std::optional<Vec3> cloud_offset_m;    // report.json: cloud.offset_m (local + offset = input frame)
+  std::vector<std::string> violations;   // report.json: the limits the plan's trajectory breaks (a
+                                         // rejected plan, from <out>-rejected/)
 };
 
 // Reads DIR/viewpoints.csv, DIR/path.csv and, if present, DIR/report.json. Throws InputError
