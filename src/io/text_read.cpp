@@ -1,8 +1,12 @@
 // Plain text clouds: one point per line, "x y z" separated by spaces, tabs, commas or semicolons;
 // extra columns (intensity, colour, normals) are ignored and '#' starts a comment. Two common
 // variants are understood: a first line naming the columns (x,y,z in any position, as CSV exports
-// and CloudCompare's "//X,Y,Z" write them), and a first line holding only the point count (.pts),
-// which is then checked against the lines read.
+// and CloudCompare's "//X,Y,Z" write them, quoted or not), and a first line holding only the point
+// count (.pts), which is then checked against the lines read. A file whose first line holds a
+// semicolon is semicolon-separated, and its commas are decimal commas ("2,5;0,1;3": the CSV that
+// spreadsheets write in many locales). A UTF-8 byte-order mark is skipped. With a header, a line
+// with more values than it names columns is an error: silently reading such a file column-shifted
+// would plan a structure that does not exist.
 #include <algorithm>
 #include <cctype>
 
@@ -12,6 +16,7 @@ namespace fcplan::io::detail {
 namespace {
 
 constexpr std::string_view kSeparators = " \t,;";
+constexpr std::string_view kSemicolonSeparators = " \t;";  // commas are decimal commas then
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -19,14 +24,18 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-// The columns of x, y, z named by a header line; fails when one is missing.
-std::array<std::size_t, 3> columns_from_header(std::string_view line, const std::string& name, std::size_t ln) {
+// The columns of x, y, z named by a header line; fails when one is missing. `count`: the columns
+// the header names.
+std::array<std::size_t, 3> columns_from_header(std::string_view line, std::string_view separators, const std::string& name,
+                                               std::size_t ln, std::size_t& count) {
   std::array<std::string_view, 256> tok;
-  const std::size_t n = std::min(split_tokens(line, kSeparators, tok.data(), tok.size()), tok.size());
+  const std::size_t n = std::min(split_tokens(line, separators, tok.data(), tok.size()), tok.size());
+  count = n;
   std::array<std::size_t, 3> col{};
   std::array<bool, 3> found{};
   for (std::size_t i = 0; i < n; ++i) {
     std::string t = lower(tok[i]);
+    if (t.size() >= 2 && (t.front() == '"' || t.front() == '\'') && t.back() == t.front()) t = t.substr(1, t.size() - 2);
     if (t.starts_with("//")) t = t.substr(2);
     for (std::size_t a = 0; a < 3; ++a)
       if (!found[a] && t == std::string(1, static_cast<char>('x' + a))) col[a] = i, found[a] = true;
@@ -36,11 +45,19 @@ std::array<std::size_t, 3> columns_from_header(std::string_view line, const std:
   return col;
 }
 
-bool single_count(std::string_view line, std::uint64_t& count) {
+bool single_count(std::string_view line, std::string_view separators, std::uint64_t& count) {
   std::array<std::string_view, 2> tok;
-  if (split_tokens(line, kSeparators, tok.data(), tok.size()) != 1) return false;
+  if (split_tokens(line, separators, tok.data(), tok.size()) != 1) return false;
   const auto [p, ec] = std::from_chars(tok[0].data(), tok[0].data() + tok[0].size(), count);
   return ec == std::errc() && p == tok[0].data() + tok[0].size();
+}
+
+// A number, with a decimal comma when `decimal_comma` ("2,5").
+bool parse_value(std::string_view token, bool decimal_comma, double& out) {
+  if (!decimal_comma || token.find(',') == std::string_view::npos) return parse_double(token, out);
+  std::string dotted(token);
+  std::replace(dotted.begin(), dotted.end(), ',', '.');
+  return parse_double(dotted, out);
 }
 
 }  // namespace
@@ -55,6 +72,10 @@ RawCloud parse_text(std::string_view bytes, const std::string& name) {
   bool first = true;
   std::uint64_t declared = 0;
   bool have_declared = false;
+  std::size_t header_columns = 0;  // 0: no header
+  std::string_view separators = kSeparators;
+  bool decimal_comma = false;
+  if (bytes.starts_with("\xEF\xBB\xBF")) bytes.remove_prefix(3);  // a UTF-8 byte-order mark
   LineCursor cursor(bytes);
   std::string_view line;
   while (cursor.next(line)) {
@@ -63,26 +84,34 @@ RawCloud parse_text(std::string_view bytes, const std::string& name) {
     const std::size_t ln = cursor.line_number();
     if (first) {
       first = false;
-      if (single_count(line, declared)) {
+      if (line.find(';') != std::string_view::npos) {
+        separators = kSemicolonSeparators;
+        decimal_comma = true;
+      }
+      if (single_count(line, separators, declared)) {
         have_declared = true;
         continue;
       }
       double probe = 0.0;
       std::array<std::string_view, 1> head;
-      split_tokens(line, kSeparators, head.data(), 1);
-      if (!parse_double(head[0], probe)) {
-        col = columns_from_header(line, name, ln);
+      split_tokens(line, separators, head.data(), 1);
+      if (!parse_value(head[0], decimal_comma, probe)) {
+        col = columns_from_header(line, separators, name, ln, header_columns);
         tok.resize(*std::max_element(col.begin(), col.end()) + 1);
         continue;
       }
     }
-    const std::size_t n = split_tokens(line, kSeparators, tok.data(), tok.size());
+    const std::size_t n = split_tokens(line, separators, tok.data(), tok.size());
     if (n < tok.size())
       fail_at_line(name, ln, "expected at least " + std::to_string(tok.size()) + " values (x y z) but found " +
                                  std::to_string(n) + ": " + quote(line));
+    if (header_columns > 0 && n > header_columns)
+      fail_at_line(name, ln, "the header names " + std::to_string(header_columns) + " columns but this line holds " +
+                                 std::to_string(n) + " values: " + quote(line) +
+                                 "; if the numbers use decimal commas, separate the values with semicolons");
     Vec3 p;
     for (std::size_t a = 0; a < 3; ++a)
-      if (!parse_double(tok[col[a]], p[static_cast<int>(a)]))
+      if (!parse_value(tok[col[a]], decimal_comma, p[static_cast<int>(a)]))
         fail_at_line(name, ln, std::string(1, static_cast<char>('x' + a)) + " (column " + std::to_string(col[a] + 1) +
                                    ") is not a number: " + quote(tok[col[a]]));
     out.points.push_back(p);

@@ -143,6 +143,25 @@ TEST(TextReader, HeaderNamesTheColumns) {
   EXPECT_EQ(cc.cloud.points, std::vector<Vec3>{Vec3(1, 2, 3)});
 }
 
+// What spreadsheets write: semicolons with decimal commas (many locales), a byte-order mark and
+// quoted names ("CSV UTF-8"). A line with more values than the header names is an error, not a
+// column-shifted point: "2,5,1,5,3,5" under "x,y,z" (decimal commas with comma separators).
+TEST(TextReader, SpreadsheetCsvVariants) {
+  const std::vector<Vec3> want = {{2.5, -1, 3}, {4, 5.25, 6}};
+  EXPECT_EQ(io::read_cloud_from_memory("x;y;z\n2,5;-1;3\n4;5,25;6,0\n", "t.csv").cloud.points, want);
+  EXPECT_EQ(io::read_cloud_from_memory("2,5;-1;3\n4;5,25;6\n", "t.csv").cloud.points, want);
+  EXPECT_EQ(io::read_cloud_from_memory("\xEF\xBB\xBF\"x\",\"y\",\"z\"\n2.5,-1,3\n4,5.25,6\n", "t.csv").cloud.points, want);
+  try {
+    io::read_cloud_from_memory("x,y,z\n2,5,-1,0,3,0\n", "t.csv");
+    ADD_FAILURE() << "a line with more values than the header names was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.csv:2: the header names 3 columns but this line holds 6 values"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("semicolons"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TextReader, PtsCountLineAndNanDropped) {
   const auto r = io::read_cloud_from_memory("3\n1 2 3 10\nnan 0 0 10\n4 5 6 10\n", "t.pts");
   EXPECT_EQ(r.cloud.points.size(), 2u);
