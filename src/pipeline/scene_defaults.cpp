@@ -57,6 +57,24 @@ std::vector<std::string> fit_defaults_to_scene(PlannerConfig& config, const std:
     config.eval.voxel_m = round_to(size / 600.0, 0.05);
     notes.push_back(describe("eval.voxel_m", config.eval.voxel_m, size_text.str() + ": a 0.2 m grid would not fit in memory"));
   }
+  // Ground: a structure stands on the ground, so with neither key set the ground is the cloud's
+  // lowest point, and no viewpoint or flight goes below it plus scene.ground_safe_height_m (a
+  // reviewer's building mesh, its base at z = 0, was flown under at z = -1.5 m). With
+  // has_ground set but not ground_z_m, the same height.
+  if (unset("scene.has_ground") && unset("scene.ground_z_m")) {
+    config.scene.has_ground = true;
+    config.scene.ground_z_m = bounds.min.z();
+    std::ostringstream g;
+    g << std::fixed << std::setprecision(3) << "scene.has_ground = true, scene.ground_z_m = " << bounds.min.z() + frame_offset.z()
+      << " (the cloud's lowest point; set scene.has_ground: false for a structure to fly under)";
+    notes.push_back(g.str());
+  } else if (config.scene.has_ground && unset("scene.ground_z_m")) {
+    config.scene.ground_z_m = bounds.min.z();
+    std::ostringstream g;
+    g << std::fixed << std::setprecision(3) << "scene.ground_z_m = " << bounds.min.z() + frame_offset.z()
+      << " (the cloud's lowest point)";
+    notes.push_back(g.str());
+  }
   // Start: outside the structure, in front of its -y face, at its base (above the ground).
   if (unset("scene.start_m")) {
     const double z = config.scene.has_ground ? config.scene.ground_z_m + config.scene.ground_safe_height_m : bounds.min.z();
