@@ -5,18 +5,55 @@
 
 #include <oneapi/tbb/info.h>
 
+#include <cmath>
+#include <string>
+
 #include "fcplan/core/error.hpp"
 #include "fcplan/io/config_file.hpp"
 
 namespace fcplan::app {
+
+CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        std::size_t used = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || text.empty()) return "\"" + text + "\" is not a number";
+        if (!(v > 0.0) || !std::isfinite(v)) return "must be a number above 0, got " + text;
+        return {};
+      },
+      "POSITIVE");
+}
+
+CLI::Validator non_negative_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        long long v = 0;
+        std::size_t used = 0;
+        try {
+          v = std::stoll(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || text.empty()) return "\"" + text + "\" is not a whole number";
+        if (v < 0) return "must be 0 or more, got " + text;
+        return {};
+      },
+      "NONNEGATIVE");
+}
 
 void ConfigFlags::add_to(CLI::App* cmd) {
   cmd->add_option("-c,--config", config_path, "YAML config file (for example configs/pipe.yaml)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--set", overrides, "Override one field: section.key=value (repeatable)");
   cmd->add_option("--threads", threads, "Worker threads (0 = all cores); results do not depend on it")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", seed, "Random seed (overrides the config's seed)")->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
+  cmd->add_option("--seed", seed, "Random seed (overrides the config's seed)")->check(non_negative_number());
 }
 
 PlannerConfig ConfigFlags::load() const {

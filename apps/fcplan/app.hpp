@@ -36,6 +36,12 @@ struct StageMissing : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A number above 0, with a message that says so (CLI::PositiveNumber prints the whole range of
+// double, 300 digits).
+CLI::Validator positive_number();
+// A whole number >= 0.
+CLI::Validator non_negative_number();
+
 // Sets up spdlog on stderr (`quiet`: warnings and errors only).
 void setup_logging(bool verbose, bool quiet);
 

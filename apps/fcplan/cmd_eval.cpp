@@ -117,7 +117,7 @@ void register_eval(CLI::App& app) {
                    ->check(CLI::ExistingFile);
   auto* vps = cmd->add_option("--viewpoints", f->viewpoints_path, "viewpoints.csv")->check(CLI::ExistingFile);
   cmd->add_option("--every", f->every_s, "Seconds between the trajectory poses taken for coverage (eval.every_s)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_flag("--json", f->json, "Print one JSON object (null where a figure does not apply)");
   // At least one of the two inputs (both are allowed: then both coverages are reported).
   cmd->callback([f, traj, vps] {

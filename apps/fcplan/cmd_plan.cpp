@@ -53,8 +53,8 @@ void register_plan(CLI::App& app) {
       ->required()->check(CLI::ExistingFile);
   cmd->add_option("--eval-cloud", f->eval_cloud, "Cloud to evaluate coverage on (default: the input)")->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", f->out, "Output folder (default: <cloud name>-plan in the working directory)");
-  cmd->add_option("--scale", f->scale, "Multiply coordinates (0.001 for a file in millimetres)")->check(CLI::PositiveNumber);
-  cmd->add_option("--mesh-spacing", f->mesh_spacing_m, "Surface sampling spacing for meshes, metres")->check(CLI::PositiveNumber);
+  cmd->add_option("--scale", f->scale, "Multiply coordinates (0.001 for a file in millimetres)")->check(positive_number());
+  cmd->add_option("--mesh-spacing", f->mesh_spacing_m, "Surface sampling spacing for meshes, metres")->check(positive_number());
   cmd->add_flag("--no-eval", f->no_eval, "Skip the coverage evaluation");
   cmd->add_flag("--no-view", f->no_view, "Do not write view.html");
   cmd->add_flag("--no-trajectory", f->no_trajectory, "Stop at the coverage path");

@@ -55,10 +55,10 @@ void register_tsp(CLI::App& app) {
   auto f = std::make_shared<TspFlags>();
   cmd->add_option("file", f->file, "TSPLIB file (.tsp or .atsp)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--time-limit", f->time_limit_s, "Stop the kicks after this many seconds (0 = no limit)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", f->seed, "Random seed of the kicks")->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
+  cmd->add_option("--seed", f->seed, "Random seed of the kicks")->check(non_negative_number());
   cmd->add_option("--iterations", f->iterations, "Kicks of the iterated search (default: 4 x nodes, at least 200)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   cmd->add_flag("--json", f->json, "Print one JSON object (keys length, time_ms, ...)");
   cmd->add_option("--tour", f->tour_out, "Write the tour to this file (TSPLIB TOUR format)");
   cmd->callback([f] {

@@ -1,6 +1,9 @@
 // fcplan: fast aerial coverage planning for complex 3D structures (FC-Planner, Feng et al. 2024).
 #include <spdlog/spdlog.h>
 
+#include <iostream>
+#include <string>
+
 #include "app.hpp"
 #include "commands.hpp"
 
@@ -27,8 +30,24 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command's own exit code, its message already printed
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // Bad command lines exit 2, as bad input does everywhere else (CLI11's own codes are 100+).
+    // The first word that is not a flag (the global flags, -v and -q, take no value).
+    std::string word, command, commands;
+    for (int i = 1; i < argc && word.empty(); ++i)
+      if (argv[i][0] != '-') word = argv[i];
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      commands += (commands.empty() ? "" : ", ") + sub->get_name();
+      if (sub->get_name() == word) command = word;
+    }
+    if (command.empty() && !word.empty())
+      std::cerr << "error: unknown command \"" << word << "\"; the commands are " << commands << " (fcplan --help)\n";
+    else
+      std::cerr << "error: " << e.what() << "; see fcplan " << (command.empty() ? "" : command + " ") << "--help\n";
+    return 2;
   }
   return 0;
 }

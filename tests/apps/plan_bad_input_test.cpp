@@ -150,5 +150,28 @@ TEST(PlanBadInput, CsvMissingAColumn) {
   EXPECT_FALSE(fs::exists(dir / "plan"));
 }
 
+// A bad command line exits 2 with one line saying what is wrong, as bad input does (CLI11's own
+// exit codes are 105-109, and its range check printed the whole range of double).
+TEST(PlanBadInput, BadCommandLinesExitTwoWithOneLine) {
+  const fs::path dir = test::temp_dir("plan-cli");
+  write_xyz(dir / "c.xyz", cylinder());
+  const struct {
+    std::string args, says;
+  } cases[] = {
+      {"plan " + (dir / "missing.pcd").string(), "File does not exist"},
+      {"plan " + (dir / "c.xyz").string() + " --scale 0", "--scale: must be a number above 0, got 0"},
+      {"plan " + (dir / "c.xyz").string() + " --threads -1", "--threads: must be 0 or more, got -1"},
+      {"plan", "cloud is required"},
+      {"frobnicate", "unknown command \"frobnicate\"; the commands are plan"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.output;
+    EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << ": " << r.output;
+    EXPECT_LT(r.output.size(), 300u) << c.args << ": " << r.output;
+  }
+  EXPECT_EQ(run("plan --help").exit_code, 0);
+}
+
 }  // namespace
 }  // namespace fcplan
