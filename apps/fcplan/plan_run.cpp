@@ -3,7 +3,9 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <iomanip>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "fcplan/geometry/point_spacing.hpp"
 #include "fcplan/io/config_file.hpp"
@@ -86,6 +88,22 @@ int run_and_write(PlanRequest& rq) {
   const auto derived = fit_defaults_to_scene(config, rq.user_keys, bounds_of(cloud.points), spacing, offset);
   for (const auto& d : derived) spdlog::info("derived {}", d);
   config.validate();
+  // A start far from the structure is a start in another frame (the local one, say, for a UTM
+  // cloud): its first leg would be searched over a grid kilometres wide, for minutes.
+  {
+    const Aabb b = bounds_of(cloud.points);
+    const Vec3 outside = (b.min - config.scene.start_m).cwiseMax(config.scene.start_m - b.max).cwiseMax(Vec3::Zero());
+    const double far = std::max(2000.0, 20.0 * b.extent().maxCoeff());
+    if (outside.norm() > far) {
+      std::ostringstream m;
+      const Vec3 start = config.scene.start_m + offset, lo = b.min + offset, hi = b.max + offset;
+      m << std::fixed << std::setprecision(1) << "scene.start_m = [" << start.x() << ", " << start.y() << ", " << start.z()
+        << "] is " << outside.norm() / 1000.0 << " km from the structure (bounds [" << lo.x() << ", " << lo.y() << ", "
+        << lo.z() << "] .. [" << hi.x() << ", " << hi.y() << ", " << hi.z()
+        << "]); set scene.start_m to the take-off point, in the cloud's own frame";
+      throw InputError(m.str());
+    }
+  }
   // What the run used, in the input frame: config.yaml and report.json's parameters, so that
   // `fcplan plan CLOUD -c <plan>/config.yaml` plans the same again.
   PlannerConfig used = config;

@@ -6,6 +6,8 @@
 //   cover (greedy_flow.cpp, the default: see docs/benchmark.md, "What each step contributes").
 #include <tbb/parallel_for.h>
 
+#include <sstream>
+
 #include "fcplan/core/error.hpp"
 #include "generator.hpp"
 
@@ -114,6 +116,22 @@ ViewpointResult generate_viewpoints(const SurfaceCloud& cloud, const Decompositi
   config.validate();
   if (cloud.points.empty())
     throw PlanningError("generate_viewpoints: the surface cloud has no points; give it the structure's cloud");
+  // Settings under which no viewpoint can be kept: said now, in their own words, rather than as
+  // "no viewpoints to visit" after the stage.
+  const auto& vp = config.viewpoints;
+  if (vp.distance_m >= config.camera.max_range_m) {
+    std::ostringstream m;
+    m << "viewpoints.distance_m = " << vp.distance_m << " is not below camera.max_range_m = " << config.camera.max_range_m
+      << ": a viewpoint that far from the surface sees none of it; lower distance_m or raise max_range_m";
+    throw ConfigError({m.str()});
+  }
+  if (config.scene.drone_radius_m + vp.safe_margin_m >= vp.distance_m) {
+    std::ostringstream m;
+    m << "scene.drone_radius_m + viewpoints.safe_margin_m = " << config.scene.drone_radius_m + vp.safe_margin_m
+      << " is not below viewpoints.distance_m = " << vp.distance_m
+      << ": every viewpoint would lie within the drone's inflation of the surface; raise distance_m or lower the radius";
+    throw ConfigError({m.str()});
+  }
   const auto start = detail::Clock::now();
   ViewpointResult out;
   out.map = build_volumetric_map(cloud.points, config);

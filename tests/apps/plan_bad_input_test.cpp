@@ -173,5 +173,27 @@ TEST(PlanBadInput, BadCommandLinesExitTwoWithOneLine) {
   EXPECT_EQ(run("plan --help").exit_code, 0);
 }
 
+// Settings under which nothing can be planned are named before the work: a viewpoint distance
+// beyond the camera's range, a drone radius beyond the viewpoint distance, a start far from the
+// structure (here 5,000 km: a start in another frame).
+TEST(PlanBadInput, HopelessSettingsAreNamed) {
+  const fs::path dir = test::temp_dir("plan-hopeless");
+  write_xyz(dir / "c.xyz", cylinder());
+  const std::string plan = "plan " + (dir / "c.xyz").string() + " --out " + (dir / "plan").string() + " --set ";
+  const struct {
+    std::string set, says;
+  } cases[] = {
+      {"viewpoints.distance_m=50", "viewpoints.distance_m = 50 is not below camera.max_range_m = 11"},
+      {"scene.drone_radius_m=9", "every viewpoint would lie within the drone's inflation"},
+      {"scene.start_m=[3000000,0,0]", "km from the structure"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = run(plan + c.set);
+    EXPECT_EQ(r.exit_code, 2) << c.set << ": " << r.output;
+    EXPECT_NE(r.output.find(c.says), std::string::npos) << c.set << ": " << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir / "plan"));
+}
+
 }  // namespace
 }  // namespace fcplan
