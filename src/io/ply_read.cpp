@@ -91,14 +91,20 @@ void locate(Header& h, const std::string& name) {
     if (e.is_vertex()) {
       vertex = &e;
       h.vertices = e.count;
+      // x, y, z in either case (some exporters write X Y Z); the lower-case ones first.
       std::array<bool, 3> found{};
-      for (std::size_t i = 0; i < e.properties.size(); ++i)
-        for (std::size_t a = 0; a < 3; ++a)
-          if (e.properties[i].name == std::string(1, static_cast<char>('x' + a)) && !found[a]) {
-            if (e.properties[i].list) fail_at_line(name, e.line, "vertex property " + e.properties[i].name + " is a list; expected a number");
-            found[a] = true, h.xyz[a] = i;
-          }
-      if (!found[0] || !found[1] || !found[2]) fail_at_line(name, e.line, "the vertex element lacks property x, y or z");
+      for (const bool upper : {false, true})
+        for (std::size_t i = 0; i < e.properties.size(); ++i)
+          for (std::size_t a = 0; a < 3; ++a)
+            if (!found[a] && e.properties[i].name == std::string(1, static_cast<char>((upper ? 'X' : 'x') + a))) {
+              if (e.properties[i].list) fail_at_line(name, e.line, "vertex property " + e.properties[i].name + " is a list; expected a number");
+              found[a] = true, h.xyz[a] = i;
+            }
+      if (!found[0] || !found[1] || !found[2]) {
+        std::string have;
+        for (const auto& p : e.properties) have += (have.empty() ? "" : ", ") + p.name;
+        fail_at_line(name, e.line, "the vertex element lacks property x, y or z (it has: " + (have.empty() ? "none" : have) + ")");
+      }
     }
     if (e.is_face()) {
       for (std::size_t i = 0; i < e.properties.size(); ++i)

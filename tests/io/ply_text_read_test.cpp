@@ -127,6 +127,22 @@ TEST(PlyFaces, EmptyFaceElementIsAPointCloud) {
   EXPECT_EQ(r.cloud.points.size(), 2u);
 }
 
+// Upper-case X Y Z (some exporters write them) are read; without x, y, z the error lists what
+// the vertex element has.
+TEST(PlyHeader, UpperCaseCoordinatesAndWhatIsThereWhenMissing) {
+  const std::string upper = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float X\nproperty float Y\n"
+                            "property float Z\nend_header\n1 2 3\n4 5 6\n";
+  const std::vector<Vec3> want = {{1, 2, 3}, {4, 5, 6}};
+  EXPECT_EQ(io::read_cloud_from_memory(upper, "t.ply").cloud.points, want);
+  const std::string none = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float a\nproperty float b\nend_header\n1 2\n";
+  try {
+    io::read_cloud_from_memory(none, "t.ply");
+    ADD_FAILURE() << "a vertex element without x y z was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("lacks property x, y or z (it has: a, b)"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TextReader, SpacesTabsCommasCommentsAndExtraColumns) {
   const std::string s = "# exported\n1 2 3\n4\t5\t6 0.5 255\n\n7,8,9,1,2,3  # a trailing comment\n-1.5e1; +2 ;3\n";
   const auto r = io::read_cloud_from_memory(s, "t.txt");
