@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "app.hpp"
@@ -121,8 +122,11 @@ io::MissionOptions mission_options(const ExportFlags& f, const io::PlanFolder& p
   return o;
 }
 
-void report(const io::MissionCheck& c) {
+// Prints a check's warnings, each text once per run (--format all checks the same waypoints
+// three times; only the format-specific ones differ).
+void report(const io::MissionCheck& c, std::set<std::string>& printed) {
   for (const auto& w : c.warnings) {
+    if (!printed.insert(w.code + ": " + w.message).second) continue;
     if (w.code == "no_return")
       spdlog::error("{}", w.message);  // loud: the mission will not bring the drone back
     else
@@ -206,6 +210,7 @@ int run_export(const ExportFlags& f) {
   limits.max_height_m = f.max_height_m;
   limits.max_leg_m = f.max_leg_m;
   std::vector<io::MissionCheck> checks;
+  std::set<std::string> printed;
   fs::path summary_dir = f.dir;
   for (const auto& format : formats) {
     const fs::path out = !f.out.empty() ? fs::path(f.out)
@@ -214,7 +219,7 @@ int run_export(const ExportFlags& f) {
     const int items = write_format(format, out, mission, plan, f, autopilot);
     const int max_items = f.max_items > 0 ? f.max_items : io::default_max_items(format, autopilot);
     checks.push_back(io::check_mission(mission, limits, format, items, max_items));
-    report(checks.back());
+    report(checks.back(), printed);
     spdlog::info("wrote {} ({} {}, {} photos, {:.1f} m, heights {:.1f}..{:.1f} m above home, {} warnings)",
                  out.string(), items, format == "qgc" ? "mission items" : "waypoints", checks.back().photos,
                  checks.back().length_m, checks.back().min_height_m, checks.back().max_height_m,
