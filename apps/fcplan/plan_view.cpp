@@ -59,7 +59,8 @@ std::string string_at(const json& j, const char* a, const char* b) {
 // The cloud the plan was made for: --cloud, else the report's input.cloud, looked up as given, then
 // beside the plan folder (a relative path was relative to where `fcplan plan` ran).
 fs::path find_cloud(const fs::path& dir, std::string cloud, const json& report) {
-  if (cloud.empty()) cloud = string_at(report, "input", "cloud");
+  const bool from_report = cloud.empty();
+  if (from_report) cloud = string_at(report, "input", "cloud");
   if (cloud.empty())
     throw InputError(dir.string() + ": report.json names no input.cloud; give the plan's cloud with --cloud FILE");
   const fs::path p(cloud);
@@ -67,6 +68,9 @@ fs::path find_cloud(const fs::path& dir, std::string cloud, const json& report) 
     for (const fs::path& base : {dir, dir.parent_path()})
       if (fs::exists(base / p)) return base / p;
   }
+  if (from_report && !fs::exists(p))
+    throw InputError(p.string() + ": the plan's cloud (report.json input.cloud) is not there any more; give it with "
+                     "--cloud FILE");
   return p;
 }
 
