@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "fcplan/core/error.hpp"
@@ -203,10 +204,25 @@ void apply_config_text(PlannerConfig& config, const std::string& text, const std
   if (!root.IsMap()) throw InputError(origin + ": expected a mapping of sections (camera:, scene:, ...)");
   std::vector<std::string> problems;
   constexpr std::size_t kSuggestFor = 3;  // problems, beyond which unknown keys get no suggestion
+  // "file:line" of a node, for every problem; and where each key was set, for keys set twice
+  // (YAML's last one would win silently).
+  const auto at = [&](const YAML::Node& n) {
+    const int line = n.Mark().line;
+    return line >= 0 ? origin + ":" + std::to_string(line + 1) : origin;
+  };
+  std::map<std::string, int> line_of;
+  const auto once = [&](const std::string& key, const YAML::Node& n) {
+    const auto [it, fresh] = line_of.emplace(key, n.Mark().line + 1);
+    if (!fresh)
+      problems.push_back(at(n) + ": " + key + " is set twice (first on line " + std::to_string(it->second) +
+                         "); keep one");
+    return fresh;
+  };
   for (const auto& item : root) {
     const std::string section = item.first.IsScalar() ? item.first.Scalar() : "?";
     if (section == "seed") {
-      assign(config.seed, node_text(item.second), "seed", origin, problems);
+      if (!once("seed", item.first)) continue;
+      assign(config.seed, node_text(item.second), "seed", at(item.first), problems);
       if (set_keys) set_keys->insert("seed");
       continue;
     }
@@ -215,7 +231,7 @@ void apply_config_text(PlannerConfig& config, const std::string& text, const std
       if (section != name) return;
       found = true;
       if (!item.second.IsMap()) {
-        problems.push_back(origin + ": section \"" + section + "\" must be a mapping of keys");
+        problems.push_back(at(item.first) + ": section \"" + section + "\" must be a mapping of keys");
         return;
       }
       for (const auto& kv : item.second) {
@@ -224,13 +240,27 @@ void apply_config_text(PlannerConfig& config, const std::string& text, const std
         s.visit([&](const char* field_name, auto& field) {
           if (key != field_name) return;
           known = true;
-          assign(field, node_text(kv.second), section + "." + key, origin, problems);
+          if (!once(section + "." + key, kv.first)) return;
+          assign(field, node_text(kv.second), section + "." + key, at(kv.first), problems);
           if (set_keys) set_keys->insert(section + "." + key);
         });
-        if (!known) problems.push_back(unknown_key_message(section + "." + key, origin, problems.size() < kSuggestFor));
+        if (!known)
+          problems.push_back(unknown_key_message(section + "." + key, at(kv.first), problems.size() < kSuggestFor));
       }
     });
-    if (!found) problems.push_back(unknown_key_message(section, origin, problems.size() < kSuggestFor));
+    if (!found) {
+      // A section name: the closest section, if one is near (a typo such as "cameras").
+      std::string near, all;
+      std::size_t near_d = 3;
+      config.visit_sections([&](const char* name, auto&) {
+        const std::size_t d = edit_distance(section, name);
+        if (d < near_d) near_d = d, near = name;
+        all += std::string(all.empty() ? "" : ", ") + name;
+      });
+      problems.push_back(at(item.first) + ": unknown section \"" + section + "\"" +
+                         (near.empty() ? "; the sections are " + all + " (and the key seed)"
+                                       : "; did you mean \"" + near + "\"?"));
+    }
   }
   if (!problems.empty()) throw ConfigError(std::move(problems));
 }

@@ -52,6 +52,28 @@ TEST(ConfigFile, UnknownKeySuggestsClosest) {
   EXPECT_EQ(io::closest_key("max_range"), "camera.max_range_m");
 }
 
+// Problems name the file and line; a key set twice is an error (YAML's last one would win
+// silently), and an unknown section gets the nearest one.
+TEST(ConfigFile, LinesKeysSetTwiceAndSectionTypos) {
+  PlannerConfig c;
+  try {
+    io::apply_config_text(c, "camera:\n  hfov_deg: 80\n  hfov_deg: 20\ncameras:\n  x: 1\nseed: 1\nseed: 2\n", "my.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.problems().size(), 3u);
+    EXPECT_EQ(e.problems()[0], "my.yaml:3: camera.hfov_deg is set twice (first on line 2); keep one");
+    EXPECT_EQ(e.problems()[1], "my.yaml:4: unknown section \"cameras\"; did you mean \"camera\"?");
+    EXPECT_EQ(e.problems()[2], "my.yaml:7: seed is set twice (first on line 6); keep one");
+  }
+  try {
+    io::apply_config_text(c, "scene:\n  drone_radius_m: big\n", "my.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0].rfind("my.yaml:2: scene.drone_radius_m must be", 0), 0u) << e.problems()[0];
+  }
+}
+
 // Every unknown key is named; the first three get a suggestion, and a key too long to be near any
 // gets none (fuzz_config: a file of garbage keys cost an edit distance per key and valid key).
 TEST(ConfigFile, ManyUnknownKeysAreAllNamed) {
