@@ -4,6 +4,8 @@
 // FC-Planner's trajectory text files.
 #include <spdlog/spdlog.h>
 
+#include <filesystem>
+
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -70,7 +72,19 @@ void print_human(const eval::Metrics& m, double every_s, double drone_radius_m) 
 void to_local(Pose& p, const Vec3& offset_m) { p.position -= offset_m; }
 
 int run(const EvalFlags& f) {
-  PlannerConfig config = f.config.load();
+  // Without -c, the plan folder's own config.yaml (beside the trajectory or viewpoints file), so
+  // that the metric uses the camera and radius the plan was made with.
+  ConfigFlags flags = f.config;
+  if (flags.config_path.empty()) {
+    const std::string beside = !f.trajectory_path.empty() ? f.trajectory_path : f.viewpoints_path;
+    const std::filesystem::path plan_config = std::filesystem::path(beside).parent_path() / "config.yaml";
+    std::error_code ec;
+    if (!beside.empty() && std::filesystem::is_regular_file(plan_config, ec)) {
+      flags.config_path = plan_config.string();
+      spdlog::info("using the plan's configuration {} (give -c to use another)", plan_config.string());
+    }
+  }
+  PlannerConfig config = flags.load();
   if (f.every_s) {
     config.eval.every_s = *f.every_s;
     config.validate();
@@ -93,6 +107,10 @@ int run(const EvalFlags& f) {
   }
   const eval::Metrics m = eval::evaluate(read.cloud.points, trajectory, viewpoints, config);
   spdlog::info("evaluated {} points in {:.1f} ms", m.cloud_points, m.time_ms);
+  if (m.min_clearance_m && *m.min_clearance_m > 1000.0)
+    spdlog::warn("the trajectory never comes within {:.1f} km of the cloud: is it in another frame (a plan of another "
+                 "cloud, or local coordinates against a georeferenced cloud)?",
+                 *m.min_clearance_m / 1000.0);
   if (m.unsafe_samples && *m.unsafe_samples > 0)
     spdlog::warn("{} check points lie closer than the drone radius ({} m)", *m.unsafe_samples,
                  config.scene.drone_radius_m);

@@ -47,9 +47,11 @@ double parse_number(const std::string& text, const std::string& path, int line, 
   return v;
 }
 
-// A CSV file with a header naming the columns; calls row(values by required column) per data line.
+// A CSV file with a header naming the columns; calls row(values) per data line, the values of the
+// required columns then of the optional ones (0 where the file lacks an optional column).
 template <class RowFn>
-void read_csv(const std::string& path, const std::vector<std::string>& required, RowFn&& row) {
+void read_csv(const std::string& path, const std::vector<std::string>& required, RowFn&& row,
+              const std::vector<std::string>& optional = {}) {
   std::ifstream in = open_or_throw(path);
   std::string line;
   int line_no = 0;
@@ -73,15 +75,17 @@ void read_csv(const std::string& path, const std::vector<std::string>& required,
         throw InputError(path + ":" + std::to_string(line_no) + ": header lacks column(s) " + missing +
                          "; expected a header with " + expect);
       }
+      for (const auto& o : optional) col_of.push_back(index.count(o) ? index[o] : -1);
       ncols = cells.size();
       continue;
     }
     if (cells.size() != ncols)
       throw InputError(path + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
                        " values where the header has " + std::to_string(ncols));
-    std::vector<double> values(required.size());
-    for (std::size_t k = 0; k < required.size(); ++k)
-      values[k] = parse_number(cells[col_of[k]], path, line_no, required[k]);
+    std::vector<double> values(required.size() + optional.size(), 0.0);
+    for (std::size_t k = 0; k < values.size(); ++k)
+      if (col_of[k] >= 0)
+        values[k] = parse_number(cells[col_of[k]], path, line_no, k < required.size() ? required[k] : optional[k - required.size()]);
     row(values, line_no);
   }
   if (col_of.empty()) throw InputError(path + ": empty file; expected a CSV header line and rows");
@@ -103,14 +107,18 @@ int as_int(double v, const std::string& path, int line, const std::string& colum
 
 std::vector<ViewpointRow> read_viewpoints_csv(const std::string& path) {
   std::vector<ViewpointRow> out;
-  read_csv(path, {"x", "y", "z", "pitch", "yaw", "subspace"}, [&](const std::vector<double>& v, int line) {
-    ViewpointRow r;
-    r.pose.position = Vec3(v[0], v[1], v[2]);
-    r.pose.pitch_rad = v[3];
-    r.pose.yaw_rad = v[4];
-    r.subspace = as_int(v[5], path, line, "subspace");
-    out.push_back(r);
-  });
+  // subspace is optional: viewpoints from another tool have none (0 then).
+  read_csv(
+      path, {"x", "y", "z", "pitch", "yaw"},
+      [&](const std::vector<double>& v, int line) {
+        ViewpointRow r;
+        r.pose.position = Vec3(v[0], v[1], v[2]);
+        r.pose.pitch_rad = v[3];
+        r.pose.yaw_rad = v[4];
+        r.subspace = as_int(v[5], path, line, "subspace");
+        out.push_back(r);
+      },
+      {"subspace"});
   return out;
 }
 
@@ -145,15 +153,19 @@ void write_path_csv(const std::string& path, const std::vector<Waypoint>& waypoi
 
 std::vector<TrajectorySample> read_trajectory_csv(const std::string& path) {
   std::vector<TrajectorySample> out;
-  read_csv(path, {"t", "x", "y", "z", "pitch", "yaw", "vx", "vy", "vz"}, [&](const std::vector<double>& v, int) {
-    TrajectorySample s;
-    s.t_s = v[0];
-    s.pose.position = Vec3(v[1], v[2], v[3]);
-    s.pose.pitch_rad = v[4];
-    s.pose.yaw_rad = v[5];
-    s.velocity_mps = Vec3(v[6], v[7], v[8]);
-    out.push_back(s);
-  });
+  // Velocities are optional: a pose track from another tool has none (zero then).
+  read_csv(
+      path, {"t", "x", "y", "z", "pitch", "yaw"},
+      [&](const std::vector<double>& v, int) {
+        TrajectorySample s;
+        s.t_s = v[0];
+        s.pose.position = Vec3(v[1], v[2], v[3]);
+        s.pose.pitch_rad = v[4];
+        s.pose.yaw_rad = v[5];
+        s.velocity_mps = Vec3(v[6], v[7], v[8]);
+        out.push_back(s);
+      },
+      {"vx", "vy", "vz"});
   return out;
 }
 

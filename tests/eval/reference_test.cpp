@@ -104,5 +104,29 @@ TEST(EvalCommand, ViewpointsAloneLeaveTheTrajectoryFiguresNull) {
   EXPECT_NE(run(test::cli() + " -q eval " + (dir / "square.pcd").string() + " 2>/dev/null").first, 0);
 }
 
+// Files from other tools: viewpoints without a subspace column, a pose track without velocities.
+// And without -c, the plan folder's config.yaml beside the file sets the metric: a camera range
+// of 2 m there leaves the square (3 m away) unseen.
+TEST(EvalCommand, MinimalColumnsAndThePlansOwnConfig) {
+  const auto dir = test::temp_dir("eval-minimal");
+  std::ofstream(dir / "square.pcd") << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                                       "WIDTH 4\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 4\nDATA ascii\n"
+                                       "0 0 0\n0 1 0\n0 0 1\n0 1 1\n";
+  std::ofstream(dir / "viewpoints.csv") << "x,y,z,pitch,yaw\n-3,0.5,0.5,0,0\n";
+  std::ofstream(dir / "track.csv") << "t,x,y,z,pitch,yaw\n0,-3,0.5,0.5,0,0\n1,-3,0.6,0.5,0,0\n";
+  auto [rc, out] = run(test::cli() + " -q eval " + (dir / "square.pcd").string() + " --viewpoints " +
+                       (dir / "viewpoints.csv").string() + " --trajectory " + (dir / "track.csv").string() + " --json");
+  ASSERT_EQ(rc, 0) << out;
+  auto j = nlohmann::json::parse(out);
+  EXPECT_DOUBLE_EQ(j["viewpoint_coverage"].get<double>(), 100.0);
+  EXPECT_DOUBLE_EQ(j["trajectory_coverage"].get<double>(), 100.0);
+  std::ofstream(dir / "config.yaml") << "camera:\n  max_range_m: 2\nviewpoints:\n  distance_m: 1.5\n  min_clearance_m: 0.5\n";
+  std::tie(rc, out) = run(test::cli() + " -q eval " + (dir / "square.pcd").string() + " --viewpoints " +
+                          (dir / "viewpoints.csv").string() + " --json");
+  ASSERT_EQ(rc, 0) << out;
+  j = nlohmann::json::parse(out);
+  EXPECT_DOUBLE_EQ(j["viewpoint_coverage"].get<double>(), 0.0);
+}
+
 }  // namespace
 }  // namespace fcplan::eval
