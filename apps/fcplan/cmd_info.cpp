@@ -68,8 +68,10 @@ void register_info(CLI::App& app) {
   auto f = std::make_shared<InfoFlags>();
   cmd->add_option("cloud", f->cloud, "PCD, PLY, text x y z, or a mesh (OBJ, STL, DAE, ...)")->required();
   cmd->add_flag("--json", f->json, "Print one JSON object (keys points, dropped, bounds_min, bounds_max, spacing_m, ...)");
-  cmd->add_option("--scale", f->read.scale, "Multiply coordinates (0.001 for a file in millimetres)");
-  cmd->add_option("--mesh-spacing", f->read.mesh_spacing_m, "Surface sampling spacing for meshes, in metres");
+  cmd->add_option("--scale", f->read.scale, "Multiply coordinates (0.001 for a file in millimetres)")
+      ->check(positive_number());
+  cmd->add_option("--mesh-spacing", f->read.mesh_spacing_m, "Surface sampling spacing for meshes, in metres")
+      ->check(positive_number());
   cmd->callback([f] {
     const int rc = guarded([&] { return run(*f); });
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -41,7 +41,8 @@ void add(MissionCheck& c, const std::string& code, const std::string& msg, const
 
 void check_heights(const Mission& m, const MissionLimits& lim, MissionCheck& c) {
   for (const auto& w : m.waypoints) {
-    if (w.height_m < 0.0)
+    // Below by more than a centimetre: a flight at the takeoff height (0.0 m) is not below it.
+    if (w.height_m < -0.01)
       add(c, "below_home", name_of(w) + " is " + fixed(-w.height_m) +
           " m below the takeoff point; check --home and that the ground there is lower", &w);
     if (w.height_m > lim.max_height_m)
