@@ -3,9 +3,11 @@
 //   wpml -> mission.kmz  (DJI Pilot 2 / FlightHub 2)
 //   kml  -> mission.kml  (a quick look in any map viewer)
 // Limit checks are printed as warnings and written to mission_check.json beside the files.
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <set>
@@ -183,6 +185,28 @@ int write_format(const std::string& format, const fs::path& out, const io::Missi
   return static_cast<int>(mission.waypoints.size());
 }
 
+// The summary of this export, keeping the other formats' checks of an earlier export of the same
+// mission (same georeference and home), so that exporting one format at a time leaves every
+// format's checks on record.
+std::string merged_summary(const fs::path& summary, const std::string& fresh, const std::vector<std::string>& formats) {
+  std::error_code ec;
+  if (!fs::is_regular_file(summary, ec)) return fresh;
+  std::ifstream in(summary, std::ios::binary);
+  const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
+  nlohmann::json now = nlohmann::json::parse(fresh);
+  if (!old.is_object() || !old.contains("exports") || !old["exports"].is_array() ||
+      old.value("georeference", nlohmann::json()) != now["georeference"] || old.value("home", nlohmann::json()) != now["home"])
+    return fresh;
+  nlohmann::json exports = nlohmann::json::array();
+  for (const char* format : {"qgc", "wpml", "kml"}) {
+    const bool mine = std::find(formats.begin(), formats.end(), format) != formats.end();
+    for (const auto& e : mine ? now["exports"] : old["exports"])
+      if (e.is_object() && e.value("format", "") == format) exports.push_back(e);
+  }
+  now["exports"] = exports;
+  return now.dump(2) + "\n";
+}
+
 int run_export(const ExportFlags& f) {
   const auto formats = formats_of(f.formats);
   if (formats.empty()) throw InputError("--format: give qgc, wpml, kml or all");
@@ -226,7 +250,7 @@ int run_export(const ExportFlags& f) {
                  checks.back().warnings.size());
   }
   const fs::path summary = summary_dir / "mission_check.json";
-  io::write_text_file(summary, io::check_to_json(checks, mission));
+  io::write_text_file(summary, merged_summary(summary, io::check_to_json(checks, mission), formats));
   spdlog::info("limit checks in {}", summary.string());
   if (!mission.ends_at_home)
     spdlog::error("the exported mission does NOT return home and does not land (see the warning above)");

@@ -175,6 +175,27 @@ TEST(MissionCli, UtmPlanWithALocalOriginIsRefused) {
   EXPECT_EQ(run(dir.string() + " --origin 47.3977,8.5456,488 --format qgc", dir).code, 0);
 }
 
+// One format at a time: mission_check.json keeps the other formats' checks of the same mission,
+// and starts again for another origin.
+TEST(MissionCli, CheckSummaryKeepsTheOtherFormatsOfTheSameMission) {
+  const auto dir = test::temp_dir("cli-summary");
+  test::write_plan(dir, test::ring_plan());
+  const auto formats = [&] {
+    std::ifstream in(dir / "mission_check.json");
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    std::vector<std::string> out;
+    for (const auto& e : summary["exports"]) out.push_back(e["format"].get<std::string>());
+    return out;
+  };
+  ASSERT_EQ(run(dir.string() + " --origin 47.3977,8.5456,488 --format kml", dir).code, 0);
+  ASSERT_EQ(run(dir.string() + " --origin 47.3977,8.5456,488 --format qgc", dir).code, 0);
+  EXPECT_EQ(formats(), (std::vector<std::string>{"qgc", "kml"}));
+  ASSERT_EQ(run(dir.string() + " --origin 47.3977,8.5456,488 --format qgc", dir).code, 0);
+  EXPECT_EQ(formats(), (std::vector<std::string>{"qgc", "kml"}));
+  ASSERT_EQ(run(dir.string() + " --origin 47.5,8.5456,488 --format wpml", dir).code, 0);
+  EXPECT_EQ(formats(), (std::vector<std::string>{"wpml"}));
+}
+
 // A rejected plan (report.json lists violations) is not exported unless --force says so.
 TEST(MissionCli, RejectedPlanNeedsForce) {
   const auto dir = test::temp_dir("cli-rejected");
