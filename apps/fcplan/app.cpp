@@ -30,6 +30,23 @@ CLI::Validator positive_number() {
       "POSITIVE");
 }
 
+CLI::Validator non_negative_real() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        std::size_t used = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || text.empty()) return "\"" + text + "\" is not a number";
+        if (!(v >= 0.0) || !std::isfinite(v)) return "must be a number of 0 or more, got " + text;
+        return {};
+      },
+      "NONNEGATIVE");
+}
+
 CLI::Validator non_negative_number() {
   return CLI::Validator(
       [](std::string& text) -> std::string {

@@ -41,6 +41,8 @@ struct StageMissing : std::runtime_error {
 CLI::Validator positive_number();
 // A whole number >= 0.
 CLI::Validator non_negative_number();
+// A number >= 0, fractions allowed (a time limit in seconds).
+CLI::Validator non_negative_real();
 
 // Sets up spdlog on stderr (`quiet`: warnings and errors only).
 void setup_logging(bool verbose, bool quiet);

@@ -61,7 +61,7 @@ nlohmann::json report_of(const SkeletonFlags& f, const PlannerConfig& config, co
 int run(const SkeletonFlags& f) {
   const PlannerConfig config = f.config.load();
   const auto threads = f.config.limit_threads();
-  io::StagedDir dir(f.out, {f.cloud});  // refuses an --out it may not replace before the work
+  io::StagedDir::check(f.out, {f.cloud});  // refuses an --out it may not replace before the work
   const auto t0 = std::chrono::steady_clock::now();
   const io::CloudReadResult read = io::read_cloud(f.cloud);
   const double read_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -83,6 +83,7 @@ int run(const SkeletonFlags& f) {
     for (Vec3& p : points) p += cloud.offset_m;
     return points;
   };
+  io::StagedDir dir(f.out, {f.cloud});
   io::write_text_file(dir.path("report.json"), report_of(f, config, r, cloud.points.size(), read_ms, cpu_ms).dump(2) + "\n");
   io::write_ply_lines(dir.path("skeleton.ply").string(), input_frame(r.skeleton.vertices), r.skeleton.edges,
                       vertex_colours(r.skeleton));

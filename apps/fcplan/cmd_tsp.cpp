@@ -55,7 +55,7 @@ void register_tsp(CLI::App& app) {
   auto f = std::make_shared<TspFlags>();
   cmd->add_option("file", f->file, "TSPLIB file (.tsp or .atsp)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--time-limit", f->time_limit_s, "Stop the kicks after this many seconds (0 = no limit)")
-      ->check(non_negative_number());
+      ->check(non_negative_real());
   cmd->add_option("--seed", f->seed, "Random seed of the kicks")->check(non_negative_number());
   cmd->add_option("--iterations", f->iterations, "Kicks of the iterated search (default: 4 x nodes, at least 200)")
       ->check(non_negative_number());

@@ -110,12 +110,11 @@ int run_and_write(PlanRequest& rq) {
   used.scene.start_m += offset;
   if (used.scene.has_ground) used.scene.ground_z_m += offset.z();
 
-  // The plan folder: written to a temporary folder, moved into place only when complete. Made
-  // first, so that an --out that may not be replaced is refused before the run does its work.
+  // An --out that may not be replaced is refused before the run does its work.
   std::vector<std::filesystem::path> inputs;
   if (rq.input.format != "synthetic") inputs.emplace_back(rq.input_name);
   if (rq.eval_cloud) inputs.emplace_back(rq.eval_name);
-  io::StagedDir dir(rq.out_dir, inputs);
+  io::StagedDir::check(rq.out_dir, inputs);
 
   spdlog::info("{}: {} points, planning", rq.input_name, cloud.points.size());
   Plan plan = run_pipeline(cloud, config, PipelineOptions{rq.trajectory});
@@ -147,6 +146,8 @@ int run_and_write(PlanRequest& rq) {
                    metrics.path_length_m.value_or(0.0), metrics.execution_time_s.value_or(0.0));
   }
 
+  // The plan folder: written to a temporary folder, moved into place only when complete.
+  io::StagedDir dir(rq.out_dir, inputs);
   std::vector<io::ViewpointRow> vrows;
   for (const auto& v : plan.viewpoints.viewpoints) {
     io::ViewpointRow r{v.pose, v.subspace};
@@ -290,10 +291,10 @@ int run_and_write(PlanRequest& rq) {
   }
   if (!violations.empty()) {
     // A plan that breaks a limit or comes too close to the structure must not replace a good one.
-    dir.commit_as(rq.out_dir.string() + "-rejected");
+    const std::string good = dir.final_dir().string(), rejected = good + "-rejected";
+    dir.commit_as(rejected);
     for (const auto& v : violations) spdlog::error("trajectory check failed: {}", v);
-    spdlog::error("the plan breaks the limits above; it was written to {}-rejected for inspection, not to {}",
-                  rq.out_dir.string(), rq.out_dir.string());
+    spdlog::error("the plan breaks the limits above; it was written to {} for inspection, not to {}", rejected, good);
     return 5;
   }
   dir.commit();

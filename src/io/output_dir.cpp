@@ -16,9 +16,46 @@ std::string random_suffix() {
 }
 }  // namespace
 
+namespace {
+
+// The path made absolute and normal, without a trailing separator; through symlinks where it can.
+fs::path resolved(const fs::path& p) {
+  std::error_code ec;
+  fs::path out = fs::weakly_canonical(p, ec);
+  if (ec || out.empty()) out = fs::absolute(p, ec).lexically_normal();
+  if (out.filename().empty() && out.has_parent_path() && out != out.root_path()) out = out.parent_path();
+  return out;
+}
+
+// Whether `inner` is `outer` or lies inside it, element by element.
+bool within(const fs::path& inner, const fs::path& outer) {
+  auto o = outer.begin();
+  auto i = inner.begin();
+  while (o != outer.end() && i != inner.end() && *o == *i) ++o, ++i;
+  return o == outer.end();
+}
+
+}  // namespace
+
+void StagedDir::check(fs::path final_dir, const std::vector<fs::path>& inputs) {
+  StagedDir probe;
+  probe.final_ = std::move(final_dir);
+  probe.inputs_ = inputs;
+  probe.normalise();
+  probe.check_replaceable(probe.final_);
+}
+
+void StagedDir::normalise() {
+  if (final_.filename().empty()) final_ = final_.parent_path();
+  std::error_code ec;
+  const fs::path here = resolved(fs::current_path(ec));
+  if (!ec && within(here, resolved(final_)))
+    throw InputError(final_.string() + ": is the current folder or holds it, which a run cannot replace; choose another --out");
+}
+
 StagedDir::StagedDir(fs::path final_dir, std::vector<fs::path> inputs)
     : final_(std::move(final_dir)), inputs_(std::move(inputs)) {
-  if (final_.filename().empty()) final_ = final_.parent_path();
+  normalise();
   check_replaceable(final_);
   const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
   std::error_code ec;
@@ -30,7 +67,7 @@ StagedDir::StagedDir(fs::path final_dir, std::vector<fs::path> inputs)
 }
 
 StagedDir::~StagedDir() {
-  if (!committed_) {
+  if (!committed_ && !tmp_.empty()) {
     std::error_code ec;
     fs::remove_all(tmp_, ec);
   }
@@ -40,15 +77,10 @@ void StagedDir::check_replaceable(const fs::path& target) const {
   std::error_code ec;
   if (!fs::exists(target, ec)) return;
   if (!fs::is_directory(target, ec)) throw InputError(target.string() + ": exists and is not a folder; choose another --out");
-  const fs::path where = fs::weakly_canonical(target, ec);
+  const fs::path where = resolved(target);
   for (const fs::path& input : inputs_) {
-    const fs::path file = fs::weakly_canonical(input, ec);
-    if (ec) continue;
-    // `file` lies inside `where` when `where` is a prefix of it, element by element.
-    auto w = where.begin();
-    auto f = file.begin();
-    while (w != where.end() && f != file.end() && *w == *f) ++w, ++f;
-    if (w == where.end() && f != file.end())
+    const fs::path file = resolved(input);
+    if (within(file, where) && file != where)
       throw InputError(input.string() + ": lies inside the output folder " + target.string() +
                        ", which this run would replace as a whole; choose another --out, or move the file out");
   }

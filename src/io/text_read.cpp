@@ -4,9 +4,9 @@
 // and CloudCompare's "//X,Y,Z" write them, quoted or not), and a first line holding only the point
 // count (.pts), which is then checked against the lines read. A file whose first line holds a
 // semicolon is semicolon-separated, and its commas are decimal commas ("2,5;0,1;3": the CSV that
-// spreadsheets write in many locales). A UTF-8 byte-order mark is skipped. With a header, a line
-// with more values than it names columns is an error: silently reading such a file column-shifted
-// would plan a structure that does not exist.
+// spreadsheets write in many locales). A UTF-8 byte-order mark is skipped. With a header, a
+// comma-separated line with more values than it names columns is an error: silently reading such
+// a file column-shifted (decimal commas) would plan a structure that does not exist.
 #include <algorithm>
 #include <cctype>
 
@@ -84,7 +84,9 @@ RawCloud parse_text(std::string_view bytes, const std::string& name) {
     const std::size_t ln = cursor.line_number();
     if (first) {
       first = false;
-      if (line.find(';') != std::string_view::npos) {
+      // Semicolon-separated: three or more fields between semicolons ("1.0,2.0,3.0;" is not).
+      std::array<std::string_view, 3> fields;
+      if (split_tokens(line, ";", fields.data(), fields.size()) >= 3) {
         separators = kSemicolonSeparators;
         decimal_comma = true;
       }
@@ -105,7 +107,9 @@ RawCloud parse_text(std::string_view bytes, const std::string& name) {
     if (n < tok.size())
       fail_at_line(name, ln, "expected at least " + std::to_string(tok.size()) + " values (x y z) but found " +
                                  std::to_string(n) + ": " + quote(line));
-    if (header_columns > 0 && n > header_columns)
+    // Comma-separated under a header, more values than it names: decimal commas, most likely
+    // (extra columns separated otherwise are ignored, as without a header).
+    if (header_columns > 0 && n > header_columns && !decimal_comma && line.find(',') != std::string_view::npos)
       fail_at_line(name, ln, "the header names " + std::to_string(header_columns) + " columns but this line holds " +
                                  std::to_string(n) + " values: " + quote(line) +
                                  "; if the numbers use decimal commas, separate the values with semicolons");

@@ -58,9 +58,9 @@ std::vector<std::string> fit_defaults_to_scene(PlannerConfig& config, const std:
     notes.push_back(describe("eval.voxel_m", config.eval.voxel_m, size_text.str() + ": a 0.2 m grid would not fit in memory"));
   }
   // Ground: a structure stands on the ground, so with neither key set the ground is the cloud's
-  // lowest point, and no viewpoint or flight goes below it plus scene.ground_safe_height_m (a
-  // reviewer's building mesh, its base at z = 0, was flown under at z = -1.5 m). With
-  // has_ground set but not ground_z_m, the same height.
+  // lowest point, and no viewpoint goes below it plus scene.ground_safe_height_m (a reviewer's
+  // building mesh, its base at z = 0, got viewpoints at z = -1.5 m). With has_ground set but not
+  // ground_z_m, the same height; with ground_z_m set alone, a ground there.
   if (unset("scene.has_ground") && unset("scene.ground_z_m")) {
     config.scene.has_ground = true;
     config.scene.ground_z_m = bounds.min.z();
@@ -68,6 +68,9 @@ std::vector<std::string> fit_defaults_to_scene(PlannerConfig& config, const std:
     g << std::fixed << std::setprecision(3) << "scene.has_ground = true, scene.ground_z_m = " << bounds.min.z() + frame_offset.z()
       << " (the cloud's lowest point; set scene.has_ground: false for a structure to fly under)";
     notes.push_back(g.str());
+  } else if (unset("scene.has_ground")) {  // ground_z_m set alone: a ground there
+    config.scene.has_ground = true;
+    notes.push_back("scene.has_ground = true (scene.ground_z_m is set)");
   } else if (config.scene.has_ground && unset("scene.ground_z_m")) {
     config.scene.ground_z_m = bounds.min.z();
     std::ostringstream g;

@@ -178,13 +178,16 @@ std::vector<Index3> SafeSpace::lattice_path(const VoxelGrid& lattice, const Voxe
     // limit, so the path is the one it would have found (on one MBS viewpoint set, five failing
     // coarse searches took 187 ms, 96 ms the first).
     bool over = false;
-    // A search runs to its end without waiting on other tasks, so it never shares its thread's memory.
-    detail::AstarScratch& memory = search_memory_->per_thread.local();
-    cells = detail::lattice_astar(lattice, also, lo, hi, s, g, nullptr, kPopsBeforeLabelling, &over, &memory);
+    // A search runs to its end without waiting on other tasks, so it never shares its thread's
+    // memory. Boxes above kReusedCells get memory of their own, freed after the search, so that a
+    // rare search of the whole domain does not leave every thread holding 9 bytes per cell of it.
+    const double box_cells = (hi - lo + Index3::Constant(3)).cast<double>().prod();
+    detail::AstarScratch* memory = box_cells <= kReusedCells ? &search_memory_->per_thread.local() : nullptr;
+    cells = detail::lattice_astar(lattice, also, lo, hi, s, g, nullptr, kPopsBeforeLabelling, &over, memory);
     if (over) {
       long_searches_.fetch_add(1, std::memory_order_relaxed);
       if (separated_on(lattice, s, g)) return {};
-      cells = detail::lattice_astar(lattice, also, lo, hi, s, g, nullptr, 0, nullptr, &memory);
+      cells = detail::lattice_astar(lattice, also, lo, hi, s, g, nullptr, 0, nullptr, memory);
     }
     if (lo == full_lo && hi == full_hi) break;
   }

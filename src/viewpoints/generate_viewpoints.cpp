@@ -6,9 +6,11 @@
 //   cover (greedy_flow.cpp, the default: see docs/benchmark.md, "What each step contributes").
 #include <tbb/parallel_for.h>
 
+#include <iterator>
 #include <sstream>
 
 #include "fcplan/core/error.hpp"
+#include "fcplan/viewpoints/uncovered.hpp"
 #include "generator.hpp"
 
 namespace fcplan {
@@ -119,10 +121,14 @@ ViewpointResult generate_viewpoints(const SurfaceCloud& cloud, const Decompositi
   // Settings under which no viewpoint can be kept: said now, in their own words, rather than as
   // "no viewpoints to visit" after the stage.
   const auto& vp = config.viewpoints;
-  if (vp.distance_m >= config.camera.max_range_m) {
+  // The repair rounds try poses down to the nearest share of D; a D from which even that is out of
+  // the camera's range sees nothing.
+  const double nearest = vp.update_rounds > 0 ? kRepairDistanceShares[std::size(kRepairDistanceShares) - 1] : 1.0;
+  if (nearest * vp.distance_m >= config.camera.max_range_m) {
     std::ostringstream m;
-    m << "viewpoints.distance_m = " << vp.distance_m << " is not below camera.max_range_m = " << config.camera.max_range_m
-      << ": a viewpoint that far from the surface sees none of it; lower distance_m or raise max_range_m";
+    m << "viewpoints.distance_m = " << vp.distance_m << " is too far for camera.max_range_m = " << config.camera.max_range_m
+      << ": even the nearest poses tried (" << nearest << " D" << (vp.update_rounds > 0 ? ", in the repair rounds" : "")
+      << ") see none of the surface; lower distance_m or raise max_range_m";
     throw ConfigError({m.str()});
   }
   if (config.scene.drone_radius_m + vp.safe_margin_m >= vp.distance_m) {

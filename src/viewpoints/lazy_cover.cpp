@@ -206,8 +206,10 @@ void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
     // on evaluations per pick is reached: take it.
     const bool within_tolerance =
         best >= 0 && static_cast<double>(best_gain) >= (1.0 - tolerance_) * static_cast<double>(top.value);
+    // The cap takes only a pick worth taking: below min_gain it is as if not reached, and the
+    // search goes on (only a within-tolerance best below min_gain ends the cover).
     const bool capped = best >= 0 && !within_tolerance && max_evaluations_ > 0 &&
-                        evaluations_ - evaluations_at_pick_ >= max_evaluations_;
+                        evaluations_ - evaluations_at_pick_ >= max_evaluations_ && best_gain >= min_gain;
     if (within_tolerance || capped) {
       if (best_gain < min_gain) break;
       capped_picks_ += capped;

@@ -29,11 +29,10 @@ UnitAttempt sample_for_unit(const SurfaceUnits& units, const std::vector<Vec3>& 
   if (!ray_direction.isZero()) bases.push_back(ray_direction);
   bases.push_back(normal);
   bases.push_back(-normal);
-  static constexpr double kDistanceShare[] = {1.0, 0.7, 0.45};
   const double tilt = deg2rad(30.0);
   UnitAttempt attempt;
   bool any_safe = false, any_unclamped = false;
-  for (double share : kDistanceShare) {
+  for (double share : kRepairDistanceShares) {
     for (const Vec3& base : bases) {
       Vec3 e1, e2;
       perpendiculars(base, e1, e2);

@@ -171,6 +171,12 @@ TEST(PlanBadInput, BadCommandLinesExitTwoWithOneLine) {
     EXPECT_LT(r.output.size(), 300u) << c.args << ": " << r.output;
   }
   EXPECT_EQ(run("plan --help").exit_code, 0);
+  EXPECT_EQ(run("--version").exit_code, 0);
+  // A time limit takes fractions of a second.
+  std::ofstream(dir / "t.tsp") << "NAME: t\nTYPE: TSP\nDIMENSION: 4\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n"
+                                  "1 0 0\n2 0 1\n3 1 1\n4 1 0\nEOF\n";
+  const CliRun tsp = run("tsp " + (dir / "t.tsp").string() + " --time-limit 0.5");
+  EXPECT_EQ(tsp.exit_code, 0) << tsp.output;
 }
 
 // Settings under which nothing can be planned are named before the work: a viewpoint distance
@@ -183,7 +189,7 @@ TEST(PlanBadInput, HopelessSettingsAreNamed) {
   const struct {
     std::string set, says;
   } cases[] = {
-      {"viewpoints.distance_m=50", "viewpoints.distance_m = 50 is not below camera.max_range_m = 11"},
+      {"viewpoints.distance_m=50", "viewpoints.distance_m = 50 is too far for camera.max_range_m = 11"},
       {"scene.drone_radius_m=9", "every viewpoint would lie within the drone's inflation"},
       {"scene.start_m=[3000000,0,0]", "km from the structure"},
   };
@@ -193,6 +199,9 @@ TEST(PlanBadInput, HopelessSettingsAreNamed) {
     EXPECT_NE(r.output.find(c.says), std::string::npos) << c.set << ": " << r.output;
   }
   EXPECT_FALSE(fs::exists(dir / "plan"));
+  // Beyond the range but within reach of the repair rounds' nearer poses (0.45 D): planned.
+  const CliRun near = run(plan + "viewpoints.distance_m=14 --set viewpoints.min_clearance_m=2 --no-trajectory --no-view");
+  EXPECT_EQ(near.exit_code, 0) << near.output;
 }
 
 }  // namespace

@@ -91,6 +91,19 @@ TEST(StagedDir, RefusesToReplaceAFolderItDidNotWriteOrThatHoldsAnInput) {
   }
   EXPECT_EQ(slurp(later / "mine.txt"), "mine");
 
+  // check(): the same refusals before any work, and no temporary folder left behind.
+  EXPECT_THROW(io::StagedDir::check(user), InputError);
+  EXPECT_THROW(io::StagedDir::check(plan, {plan / "scan.pcd"}), InputError);
+  io::StagedDir::check(root / "new");
+  for (const auto& e : fs::directory_iterator(root))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  // The current folder, or one that holds it, can never be replaced.
+  fs::current_path(plan);
+  EXPECT_THROW(io::StagedDir::check("."), InputError);
+  EXPECT_THROW(io::StagedDir::check(".."), InputError);
+  EXPECT_THROW(io::StagedDir(fs::path(plan.string() + "/")), InputError);
+  fs::current_path(cwd);
+
   // Accepted: an empty folder, an fcplan folder whose input lies elsewhere.
   const auto empty = root / "empty";
   fs::create_directories(empty);

@@ -167,6 +167,10 @@ TEST(TextReader, SpreadsheetCsvVariants) {
   EXPECT_EQ(io::read_cloud_from_memory("x;y;z\n2,5;-1;3\n4;5,25;6,0\n", "t.csv").cloud.points, want);
   EXPECT_EQ(io::read_cloud_from_memory("2,5;-1;3\n4;5,25;6\n", "t.csv").cloud.points, want);
   EXPECT_EQ(io::read_cloud_from_memory("\xEF\xBB\xBF\"x\",\"y\",\"z\"\n2.5,-1,3\n4,5.25,6\n", "t.csv").cloud.points, want);
+  // Extra columns separated otherwise are ignored as before; a trailing semicolon is no
+  // semicolon separation.
+  EXPECT_EQ(io::read_cloud_from_memory("x y z\n2.5 -1 3 7\n4 5.25 6 8\n", "t.txt").cloud.points, want);
+  EXPECT_EQ(io::read_cloud_from_memory("2.5,-1,3;\n4,5.25,6;\n", "t.csv").cloud.points, want);
   try {
     io::read_cloud_from_memory("x,y,z\n2,5,-1,0,3,0\n", "t.csv");
     ADD_FAILURE() << "a line with more values than the header names was read";

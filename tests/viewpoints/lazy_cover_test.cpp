@@ -291,6 +291,16 @@ TEST(LazyCover, CapOnEvaluationsPerPickBoundsTheSearchOfEachPick) {
       for (std::uint32_t u : seen[pick]) covered[u] = 1;
     }
 
+    // A capped pick below min_gain does not end the cover: it ends only when nothing left adds
+    // min_gain points, as without the cap.
+    const std::uint64_t min_gain = 20;
+    LazyCover tail(visibility, 0.0, batch);
+    tail.set_max_evaluations_per_pick(1);
+    tail.add(world.poses, subspaces);
+    tail.run(min_gain);
+    const std::vector<std::uint64_t> left = exact_gains(seen, world.poses.size(), units, tail.covered());
+    EXPECT_LT(*std::max_element(left.begin(), left.end()), min_gain) << "batch " << batch;
+
     LazyCover loose(visibility, 0.0, batch);
     loose.set_max_evaluations_per_pick(1 << 30);
     loose.add(world.poses, subspaces);

@@ -18,6 +18,10 @@ class StagedDir {
  public:
   // `inputs`: files the run reads, which must not lie inside the folder it replaces.
   explicit StagedDir(std::filesystem::path final_dir, std::vector<std::filesystem::path> inputs = {});
+  // The same checks without making the temporary folder: for a run to refuse an --out before its
+  // work, and make the folder only when it has something to write (a run killed meanwhile then
+  // leaves nothing behind).
+  static void check(std::filesystem::path final_dir, const std::vector<std::filesystem::path>& inputs = {});
   StagedDir(const StagedDir&) = delete;
   StagedDir& operator=(const StagedDir&) = delete;
   ~StagedDir();  // removes the temporary folder unless committed
@@ -33,6 +37,9 @@ class StagedDir {
   void commit_as(const std::filesystem::path& other);
 
  private:
+  StagedDir() = default;
+  // Drops a trailing separator; refuses the current folder or one that holds it.
+  void normalise();
   // Throws InputError when `target` exists and may not be replaced (see above).
   void check_replaceable(const std::filesystem::path& target) const;
 

@@ -85,6 +85,8 @@ class SafeSpace {
   bool separated_on(const VoxelGrid& lattice, const Index3& s, const Index3& g) const;
   // Cells a search visits before it asks whether its ends are separated at all.
   static constexpr long kPopsBeforeLabelling = 32768;
+  // Search boxes up to this many cells reuse their thread's memory (MBS's windows: ~0.1-0.5 M).
+  static constexpr double kReusedCells = 4.0e6;
 
   const VoxelGrid& inflated_;
   VoxelGrid resampled_;                 // the internal grid on the inflated grid's lattice, if needed
