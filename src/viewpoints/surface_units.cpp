@@ -124,14 +124,42 @@ bool SurfaceUnits::any_point_within(const std::vector<Vec3>& points, const Vec3&
 
 Vec3 SurfaceUnits::normal(const std::vector<Vec3>& points, std::size_t u, int reach) const {
   const Index3 centre = voxel(u);
+  std::vector<long> slot;
   for (int r = reach;; ++r) {
+    // The units of the (2r+1)^3 voxels around the centre, by offset: found by scanning the few
+    // cells the box overlaps (a cell's unit keys hold the voxel within it) instead of one binary
+    // search per voxel (Pipe's sparse cloud needs r = 2 for most units: 125 searches each).
+    const int side = 2 * r + 1;
+    slot.assign(static_cast<std::size_t>(side) * side * side, -1);
+    Index3 lo, hi, clo, chi;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::max(0, centre[k] - r);
+      hi[k] = std::min(dims_[k] - 1, centre[k] + r);
+      clo[k] = lo[k] >> kShift;
+      chi[k] = hi[k] >> kShift;
+    }
+    for (int cz = clo.z(); cz <= chi.z(); ++cz)
+      for (int cy = clo.y(); cy <= chi.y(); ++cy)
+        for (int cx = clo.x(); cx <= chi.x(); ++cx) {
+          const std::size_t c = cell_linear(Index3(cx, cy, cz));
+          for (std::uint32_t w = cell_begin_[c]; w < cell_begin_[c + 1]; ++w) {
+            const std::uint32_t local = unit_key_[w] & ((1u << (3 * kShift)) - 1);
+            const int vx = (cx << kShift) | static_cast<int>(local & kMask);
+            const int vy = (cy << kShift) | static_cast<int>((local >> kShift) & kMask);
+            const int vz = (cz << kShift) | static_cast<int>(local >> (2 * kShift));
+            if (vx < lo.x() || vx > hi.x() || vy < lo.y() || vy > hi.y() || vz < lo.z() || vz > hi.z()) continue;
+            const int ox = vx - centre.x() + r, oy = vy - centre.y() + r, oz = vz - centre.z() + r;
+            slot[(static_cast<std::size_t>(oz) * side + oy) * side + ox] = w;
+          }
+        }
+    // Accumulated voxel by voxel in z, y, x order, as before: the same sums to the last bit.
     Vec3 sum = Vec3::Zero();
     Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
     int n = 0;
     for (int z = -r; z <= r; ++z)
       for (int y = -r; y <= r; ++y)
         for (int x = -r; x <= r; ++x) {
-          const long w = find(centre + Index3(x, y, z));
+          const long w = slot[(static_cast<std::size_t>(z + r) * side + (y + r)) * side + (x + r)];
           if (w < 0) continue;
           for (auto p = points_begin(w); p != points_end(w); ++p) {
             sum += points[*p];

@@ -1,0 +1,70 @@
+// SurfaceUnits::normal against a brute-force oracle: the least principal axis of the points of
+// the units within `reach` voxels, found voxel by voxel with find() and summed in z, y, x order,
+// must come out bit for bit the same (plans depend on the last bit). Sparse and dense patches,
+// units at the grid's faces and across cell boundaries.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <random>
+
+#include "fcplan/geometry/voxel_grid.hpp"
+#include "fcplan/viewpoints/surface_units.hpp"
+
+namespace fcplan {
+namespace {
+
+Vec3 oracle_normal(const SurfaceUnits& units, const std::vector<Vec3>& points, std::size_t u, int reach) {
+  const Index3 centre = units.voxel(u);
+  for (int r = reach;; ++r) {
+    Vec3 sum = Vec3::Zero();
+    Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+    int n = 0;
+    for (int z = -r; z <= r; ++z)
+      for (int y = -r; y <= r; ++y)
+        for (int x = -r; x <= r; ++x) {
+          const long w = units.find(centre + Index3(x, y, z));
+          if (w < 0) continue;
+          for (auto p = units.points_begin(w); p != units.points_end(w); ++p) {
+            sum += points[*p];
+            outer += points[*p] * points[*p].transpose();
+            ++n;
+          }
+        }
+    if (n >= 6 || r > reach) {
+      if (n < 3) return Vec3::UnitZ();
+      const Vec3 mean = sum / n;
+      const Eigen::Matrix3d cov = outer / n - mean * mean.transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+      return eig.eigenvectors().col(0).normalized();
+    }
+  }
+}
+
+TEST(SurfaceUnits, NormalsAreTheBruteForceOnesBitForBit) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> d(0.0, 1.0);
+  std::vector<Vec3> points;
+  // A wavy sheet, dense on one half and sparse on the other, and a few stray points.
+  for (int k = 0; k < 6000; ++k) {
+    const double x = 12.0 * d(rng), y = 9.0 * d(rng);
+    if (x > 6.0 && d(rng) < 0.85) continue;
+    points.emplace_back(x, y, 2.0 + std::sin(x) * 0.8 + 0.3 * y + 0.02 * d(rng));
+  }
+  for (int k = 0; k < 40; ++k) points.emplace_back(12.0 * d(rng), 9.0 * d(rng), 6.0 * d(rng));
+  Aabb b{Vec3::Constant(1e9), Vec3::Constant(-1e9)};
+  for (const Vec3& p : points) b.min = b.min.cwiseMin(p), b.max = b.max.cwiseMax(p);
+  const VoxelGrid lattice(Aabb{b.min, b.max}, 0.4, 0.0);  // units on the grid's faces too
+  const SurfaceUnits units(points, lattice);
+  ASSERT_GT(units.size(), 300u);
+  int wider = 0;
+  for (std::size_t u = 0; u < units.size(); ++u)
+    for (int reach : {1, 2}) {
+      const Vec3 got = units.normal(points, u, reach), want = oracle_normal(units, points, u, reach);
+      ASSERT_EQ(got, want) << "unit " << u << " reach " << reach;
+      wider += reach == 1 && got != oracle_normal(units, points, u, 2);
+    }
+  EXPECT_GT(wider, 10);  // the reaches differ: both paths of the growing search are exercised
+}
+
+}  // namespace
+}  // namespace fcplan
