@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <limits>
 
 namespace fcplan {
@@ -124,13 +125,18 @@ bool SurfaceUnits::any_point_within(const std::vector<Vec3>& points, const Vec3&
 
 Vec3 SurfaceUnits::normal(const std::vector<Vec3>& points, std::size_t u, int reach) const {
   const Index3 centre = voxel(u);
-  std::vector<long> slot;
+  std::array<long, 343> small;  // up to r = 3 without a heap allocation
+  std::vector<long> large;
   for (int r = reach;; ++r) {
     // The units of the (2r+1)^3 voxels around the centre, by offset: found by scanning the few
-    // cells the box overlaps (a cell's unit keys hold the voxel within it) instead of one binary
-    // search per voxel (Pipe's sparse cloud needs r = 2 for most units: 125 searches each).
+    // cells the box overlaps (a cell's unit keys hold the voxel within it) where they hold few
+    // units, instead of one binary search per voxel (Pipe's sparse cloud needs r = 2 for most
+    // units: 125 searches each).
     const int side = 2 * r + 1;
-    slot.assign(static_cast<std::size_t>(side) * side * side, -1);
+    const std::size_t slots = static_cast<std::size_t>(side) * side * side;
+    if (slots > small.size()) large.assign(slots, -1);
+    long* const slot = slots > small.size() ? large.data() : small.data();
+    std::fill(slot, slot + slots, -1L);
     Index3 lo, hi, clo, chi;
     for (int k = 0; k < 3; ++k) {
       lo[k] = std::max(0, centre[k] - r);
@@ -138,7 +144,22 @@ Vec3 SurfaceUnits::normal(const std::vector<Vec3>& points, std::size_t u, int re
       clo[k] = lo[k] >> kShift;
       chi[k] = hi[k] >> kShift;
     }
+    // Where the cells hold many units (a dense cloud needs only r = 1), one search per voxel is
+    // the cheaper way to the same slots.
+    std::size_t in_cells = 0;
     for (int cz = clo.z(); cz <= chi.z(); ++cz)
+      for (int cy = clo.y(); cy <= chi.y(); ++cy)
+        for (int cx = clo.x(); cx <= chi.x(); ++cx) {
+          const std::size_t c = cell_linear(Index3(cx, cy, cz));
+          in_cells += cell_begin_[c + 1] - cell_begin_[c];
+        }
+    const bool scan = in_cells <= 2 * slots;
+    if (!scan)
+      for (int z = -r; z <= r; ++z)
+        for (int y = -r; y <= r; ++y)
+          for (int x = -r; x <= r; ++x)
+            slot[(static_cast<std::size_t>(z + r) * side + (y + r)) * side + (x + r)] = find(centre + Index3(x, y, z));
+    for (int cz = clo.z(); scan && cz <= chi.z(); ++cz)
       for (int cy = clo.y(); cy <= chi.y(); ++cy)
         for (int cx = clo.x(); cx <= chi.x(); ++cx) {
           const std::size_t c = cell_linear(Index3(cx, cy, cz));
