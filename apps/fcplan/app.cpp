@@ -13,56 +13,35 @@
 
 namespace fcplan::app {
 
-CLI::Validator positive_number() {
+namespace {
+
+// A number check with a plain message: `whole` numbers only or any; above 0 (`zero` false) or 0
+// and more. Parsed as long double, so denormals and huge whole numbers are numbers too.
+CLI::Validator number_check(bool whole, bool zero, const char* name) {
   return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double v = 0.0;
+      [whole, zero](std::string& text) -> std::string {
+        long double v = 0.0L;
         std::size_t used = 0;
         try {
-          v = std::stod(text, &used);
+          v = std::stold(text, &used);
         } catch (const std::exception&) {
           used = 0;
         }
-        if (used != text.size() || text.empty()) return "\"" + text + "\" is not a number";
-        if (!(v > 0.0) || !std::isfinite(v)) return "must be a number above 0, got " + text;
+        const char* kind = whole ? "a whole number" : "a number";
+        if (text.empty() || used != text.size() || !std::isfinite(v) || (whole && v != std::floor(v)))
+          return "\"" + text + "\" is not " + kind;
+        if (zero ? v < 0.0L : !(v > 0.0L))
+          return std::string("must be ") + kind + (zero ? " of 0 or more" : " above 0") + ", got " + text;
         return {};
       },
-      "POSITIVE");
+      name);
 }
 
-CLI::Validator non_negative_real() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double v = 0.0;
-        std::size_t used = 0;
-        try {
-          v = std::stod(text, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != text.size() || text.empty()) return "\"" + text + "\" is not a number";
-        if (!(v >= 0.0) || !std::isfinite(v)) return "must be a number of 0 or more, got " + text;
-        return {};
-      },
-      "NONNEGATIVE");
-}
+}  // namespace
 
-CLI::Validator non_negative_number() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        long long v = 0;
-        std::size_t used = 0;
-        try {
-          v = std::stoll(text, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != text.size() || text.empty()) return "\"" + text + "\" is not a whole number";
-        if (v < 0) return "must be 0 or more, got " + text;
-        return {};
-      },
-      "NONNEGATIVE");
-}
+CLI::Validator positive_number() { return number_check(false, false, "POSITIVE"); }
+CLI::Validator non_negative_real() { return number_check(false, true, "NONNEGATIVE"); }
+CLI::Validator non_negative_number() { return number_check(true, true, "NONNEGATIVE"); }
 
 void ConfigFlags::add_to(CLI::App* cmd) {
   cmd->add_option("-c,--config", config_path, "YAML config file (for example configs/pipe.yaml)")

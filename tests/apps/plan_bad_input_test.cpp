@@ -160,7 +160,7 @@ TEST(PlanBadInput, BadCommandLinesExitTwoWithOneLine) {
   } cases[] = {
       {"plan " + (dir / "missing.pcd").string(), "File does not exist"},
       {"plan " + (dir / "c.xyz").string() + " --scale 0", "--scale: must be a number above 0, got 0"},
-      {"plan " + (dir / "c.xyz").string() + " --threads -1", "--threads: must be 0 or more, got -1"},
+      {"plan " + (dir / "c.xyz").string() + " --threads -1", "--threads: must be a whole number of 0 or more, got -1"},
       {"plan", "cloud is required"},
       {"frobnicate", "unknown command \"frobnicate\"; the commands are plan"},
   };
