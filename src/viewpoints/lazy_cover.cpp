@@ -12,14 +12,14 @@ namespace fcplan {
 LazyCover::LazyCover(const VisibilityModel& visibility, double tolerance, int batch, bool stop_early)
     : visibility_(visibility), units_(visibility.units()), live_(visibility), tolerance_(std::clamp(tolerance, 0.0, 0.5)),
       batch_(std::max(1, batch)), stop_early_(stop_early) {
-  covered_.assign(units_.size(), 0);
   credit_before_.push_back(0);
 }
 
 std::uint64_t LazyCover::gain(int i) const {
+  const std::vector<char>& covered = live_.removed();
   std::uint64_t g = 0;
   for (std::uint32_t u : pool_[i].seen)
-    if (!covered_[u]) g += units_.weight(u);
+    if (!covered[u]) g += units_.weight(u);
   return g;
 }
 
@@ -67,10 +67,9 @@ void LazyCover::add(const std::vector<Pose>& poses, const std::vector<int>& subs
 void LazyCover::pick(int i) {
   picked_[i] = 1;
   evaluations_at_pick_ = evaluations_;
-  UnitSet credit;
+  UnitSet credit;  // its units still uncovered (a set: each once)
   for (std::uint32_t u : pool_[i].seen)
-    if (!covered_[u]) {
-      covered_[u] = 1;
+    if (!live_.removed()[u]) {
       covered_points_ += units_.weight(u);
       credit.push_back(u);
     }
@@ -93,7 +92,7 @@ void LazyCover::pick(int i) {
 std::uint64_t LazyCover::partial_bound(int i) const {
   std::uint64_t b = gain(i);
   for (std::uint32_t u : pending_[i])
-    if (!covered_[u]) b += units_.weight(u);
+    if (!live_.removed()[u]) b += units_.weight(u);
   return b;
 }
 
@@ -135,7 +134,7 @@ std::uint64_t LazyCover::evaluate(int i, std::uint64_t threshold, long long& wal
     pending = visibility_.units_in_view(c.pose, live_);
     order_walks(c.pose, pending);
   } else {
-    std::erase_if(pending, [&](std::uint32_t u) { return covered_[u] != 0; });
+    std::erase_if(pending, [&](std::uint32_t u) { return live_.removed()[u] != 0; });
     seen = gain(i);
   }
   for (std::uint32_t u : pending) rest += units_.weight(u);

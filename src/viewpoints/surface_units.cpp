@@ -134,7 +134,7 @@ Vec3 SurfaceUnits::normal(const std::vector<Vec3>& points, std::size_t u, int re
     // units: 125 searches each).
     const int side = 2 * r + 1;
     const std::size_t slots = static_cast<std::size_t>(side) * side * side;
-    if (slots > small.size()) large.assign(slots, -1);
+    if (slots > small.size()) large.resize(slots);
     long* const slot = slots > small.size() ? large.data() : small.data();
     std::fill(slot, slot + slots, -1L);
     Index3 lo, hi, clo, chi;

@@ -55,7 +55,7 @@ class LazyCover {
   const std::vector<int>& picks() const { return picks_; }
   // Per pick: the units it covered first (the greedy's credit).
   const std::vector<UnitSet>& credited() const { return credited_; }
-  const std::vector<char>& covered() const { return covered_; }
+  const std::vector<char>& covered() const { return live_.removed(); }
   // Per pick made (before any pruning), the points it added: the greedy's coverage curve.
   const std::vector<std::uint64_t>& gains() const { return gains_; }
   std::uint64_t covered_points() const { return covered_points_; }
@@ -94,7 +94,7 @@ class LazyCover {
 
   const VisibilityModel& visibility_;
   const SurfaceUnits& units_;
-  LiveUnits live_;  // the units not yet covered, for bounds and in-view lists
+  LiveUnits live_;  // the units not yet covered: gains, bounds and in-view lists
   double tolerance_;
   int batch_;
   std::vector<Candidate> pool_;
@@ -109,7 +109,6 @@ class LazyCover {
   std::vector<Aabb> credit_box_;              // per pick: bounds of its credited units
   std::vector<std::size_t> credit_before_;    // per pick + 1: units credited before it
   std::vector<std::uint64_t> gains_;
-  std::vector<char> covered_;
   WeightedPoints credit_points_;          // the credited units of every pick, pick by pick
   std::uint64_t covered_points_ = 0;
   bool stop_early_;

@@ -128,6 +128,8 @@ class LiveUnits {
   std::uint32_t live(std::size_t cell) const { return live_[cell]; }
   const WeightedPoints& slots() const { return slots_; }
   std::uint32_t unit(std::size_t slot) const { return unit_[slot]; }
+  // Per unit: removed (covered).
+  const std::vector<char>& removed() const { return gone_; }
 
  private:
   const SurfaceUnits& units_;
