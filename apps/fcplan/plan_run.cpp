@@ -84,19 +84,19 @@ int run_and_write(PlanRequest& rq) {
   // The config is in the input frame; the planner works in the local frame.
   PlannerConfig config = rq.config;
   config.scene.start_m -= offset;
-  if (config.scene.has_ground) config.scene.ground_z_m -= offset.z();
-  const auto derived = fit_defaults_to_scene(config, rq.user_keys, bounds_of(cloud.points), spacing, offset);
+  config.scene.ground_z_m -= offset.z();  // a height in either frame, whether has_ground is set yet or derived
+  const Aabb cloud_bounds = bounds_of(cloud.points);  // local frame
+  const auto derived = fit_defaults_to_scene(config, rq.user_keys, cloud_bounds, spacing, offset);
   for (const auto& d : derived) spdlog::info("derived {}", d);
   config.validate();
   // A start far from the structure is a start in another frame (the local one, say, for a UTM
   // cloud): its first leg would be searched over a grid kilometres wide, for minutes.
   {
-    const Aabb b = bounds_of(cloud.points);
-    const Vec3 outside = (b.min - config.scene.start_m).cwiseMax(config.scene.start_m - b.max).cwiseMax(Vec3::Zero());
-    const double far = std::max(2000.0, 20.0 * b.extent().maxCoeff());
+    const Vec3 outside = (cloud_bounds.min - config.scene.start_m).cwiseMax(config.scene.start_m - cloud_bounds.max).cwiseMax(Vec3::Zero());
+    const double far = std::max(2000.0, 20.0 * cloud_bounds.extent().maxCoeff());
     if (outside.norm() > far) {
       std::ostringstream m;
-      const Vec3 start = config.scene.start_m + offset, lo = b.min + offset, hi = b.max + offset;
+      const Vec3 start = config.scene.start_m + offset, lo = cloud_bounds.min + offset, hi = cloud_bounds.max + offset;
       m << std::fixed << std::setprecision(1) << "scene.start_m = [" << start.x() << ", " << start.y() << ", " << start.z()
         << "] is " << outside.norm() / 1000.0 << " km from the structure (bounds [" << lo.x() << ", " << lo.y() << ", "
         << lo.z() << "] .. [" << hi.x() << ", " << hi.y() << ", " << hi.z()
@@ -108,7 +108,7 @@ int run_and_write(PlanRequest& rq) {
   // `fcplan plan CLOUD -c <plan>/config.yaml` plans the same again.
   PlannerConfig used = config;
   used.scene.start_m += offset;
-  if (used.scene.has_ground) used.scene.ground_z_m += offset.z();
+  used.scene.ground_z_m += offset.z();
 
   // An --out that may not be replaced is refused before the run does its work.
   std::vector<std::filesystem::path> inputs;
@@ -191,8 +191,8 @@ int run_and_write(PlanRequest& rq) {
                      {"name", rq.display_name.empty() ? std::filesystem::path(rq.input_name).stem().string() : rq.display_name},
                      {"format", rq.input.format}, {"encoding", rq.input.encoding},
                      {"points", cloud.points.size()}, {"dropped", rq.input.dropped}, {"offset_m", vec(offset)},
-                     {"bounds_min", vec(bounds_of(cloud.points).min + offset)},
-                     {"bounds_max", vec(bounds_of(cloud.points).max + offset)}, {"spacing_m", spacing},
+                     {"bounds_min", vec(cloud_bounds.min + offset)},
+                     {"bounds_max", vec(cloud_bounds.max + offset)}, {"spacing_m", spacing},
                      {"warnings", rq.input.warnings}};
   report["eval_cloud"] = {{"path", rq.eval_cloud ? rq.eval_name : rq.input_name},
                           {"points", rq.eval_cloud ? eval_points.size() : cloud.points.size()}};

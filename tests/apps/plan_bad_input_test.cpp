@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fcplan/core/types.hpp"
+#include "fcplan/io/plan_files.hpp"
 #include "test_support.hpp"
 
 namespace fcplan {
@@ -138,6 +139,22 @@ TEST(PlanBadInput, GeoreferencedResultsStayInTheInputFrame) {
     ++rows;
   }
   EXPECT_GT(rows, 3);
+}
+
+// A cloud whose heights are recentred (above 1e4 m): a ground given by scene.ground_z_m alone is
+// in the cloud's frame, holds the viewpoints up there, and comes back as given in config.yaml.
+TEST(PlanBadInput, GroundHeightAloneIsInTheCloudsFrame) {
+  const fs::path dir = test::temp_dir("plan-ground-frame");
+  write_xyz(dir / "high.xyz", cylinder(Vec3(0, 0, 20000)));
+  const CliRun r = run("plan " + (dir / "high.xyz").string() + " --out " + (dir / "plan").string() +
+                       " --set scene.ground_z_m=20004 --no-trajectory --no-view");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream config(dir / "plan" / "config.yaml");
+  const std::string text((std::istreambuf_iterator<char>(config)), {});
+  EXPECT_NE(text.find("has_ground: true"), std::string::npos) << text;
+  EXPECT_NE(text.find("ground_z_m: 20004\n"), std::string::npos) << text;
+  for (const auto& v : io::read_viewpoints_csv((dir / "plan" / "viewpoints.csv").string()))
+    EXPECT_GE(v.pose.position.z(), 20004 + 1.5 - 1e-6);
 }
 
 // A CSV without a z column is named with its line.
