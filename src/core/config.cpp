@@ -1,6 +1,8 @@
 #include "fcplan/core/config.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "fcplan/core/error.hpp"
@@ -63,6 +65,11 @@ void CameraConfig::validate(std::vector<std::string>& problems) const {
   c.in_closed("pitch_max_deg", pitch_max_deg, -90.0, 90.0);
   if (pitch_min_deg > pitch_max_deg)
     c.fail("camera.pitch_min_deg must not exceed camera.pitch_max_deg");
+}
+
+double SceneConfig::flight_floor_m() const {
+  if (!has_ground) return -std::numeric_limits<double>::infinity();
+  return std::min(ground_z_m + ground_safe_height_m, start_m.z()) - 0.5 * map_resolution_m;
 }
 
 void SceneConfig::validate(std::vector<std::string>& problems) const {

@@ -214,7 +214,7 @@ PlanningResult plan_coverage_path(const std::vector<Viewpoint>& viewpoints, cons
   if (viewpoints.empty()) throw PlanningError("coverage planning: no viewpoints to visit");
   const auto t_start = Clock::now();
   PlanningResult result;
-  const SafeSpace space(map);
+  const SafeSpace space(map, config.scene.flight_floor_m());
   if (space.blocked(config.scene.start_m)) {
     std::ostringstream s;
     s << "scene.start_m = (" << config.scene.start_m.transpose()

@@ -3,6 +3,8 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 
 #include "fcplan/core/error.hpp"
@@ -70,7 +72,8 @@ struct SafeSpace::SearchMemory {
 
 SafeSpace::~SafeSpace() = default;
 
-SafeSpace::SafeSpace(const VoxelMap& map) : inflated_(map.inflated), search_memory_(std::make_unique<SearchMemory>()) {
+SafeSpace::SafeSpace(const VoxelMap& map, double floor_z)
+    : inflated_(map.inflated), floor_z_(floor_z), search_memory_(std::make_unique<SearchMemory>()) {
   struct Coarse {  // builds the coarse lattice however the constructor returns
     SafeSpace& self;
     ~Coarse() {
@@ -157,10 +160,20 @@ bool SafeSpace::polyline_free(const Vec3& a, const std::vector<Vec3>& centres, c
   return segment_free(prev, b);
 }
 
+int SafeSpace::floor_layer(const VoxelGrid& lattice) const {
+  if (!std::isfinite(floor_z_)) return std::numeric_limits<int>::min();
+  // Centre of layer k: origin + (k + 0.5) resolution.
+  const double k = std::ceil((floor_z_ - lattice.origin().z()) / lattice.resolution() - 0.5);
+  return static_cast<int>(std::clamp(k, -1.0e9, 1.0e9));
+}
+
 std::vector<Index3> SafeSpace::lattice_path(const VoxelGrid& lattice, const VoxelGrid* also, const Index3& s,
                                             const Index3& g, int windows) const {
-  // The whole domain: the grid and both ends with a free rim (outside the grid all is free).
-  const Index3 full_lo = s.cwiseMin(g).cwiseMin(Index3::Zero()) - Index3::Constant(2);
+  // The whole domain: the grid and both ends with a free rim (outside the grid all is free), cut
+  // at the floor (the layers below it are the search box's blocked rim), unless an end lies lower.
+  Index3 full_lo = s.cwiseMin(g).cwiseMin(Index3::Zero()) - Index3::Constant(2);
+  const int floor = std::min({floor_layer(lattice), s.z(), g.z()});
+  full_lo.z() = std::max(full_lo.z(), floor);
   const Index3 full_hi = s.cwiseMax(g).cwiseMax(lattice.dims() - Index3::Ones()) + Index3::Constant(2);
   // Windows around the two ends, growing, then the whole domain: most detours stay close to the
   // straight line, and a search's cost grows with its box. A search that fails explores all its
@@ -169,7 +182,7 @@ std::vector<Index3> SafeSpace::lattice_path(const VoxelGrid& lattice, const Voxe
   std::vector<Index3> cells;
   int margin = std::max(8, 2 * (s - g).cwiseAbs().maxCoeff());
   for (int attempt = 0; attempt < windows && cells.empty(); ++attempt, margin *= 4) {
-    Index3 lo = (s.cwiseMin(g) - Index3::Constant(margin)).cwiseMax(full_lo);
+    Index3 lo = (s.cwiseMin(g) - Index3::Constant(margin)).cwiseMax(full_lo);  // full_lo holds the floor
     Index3 hi = (s.cwiseMax(g) + Index3::Constant(margin)).cwiseMin(full_hi);
     if (attempt == 2) lo = full_lo, hi = full_hi;
     // A search that runs long may be exhausting the free space around one end while the other

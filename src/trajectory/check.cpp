@@ -49,6 +49,10 @@ TrajectoryChecks check_trajectory(const Trajectory& trajectory, const KdTree& cl
     out.min_pitch_rad = std::min(out.min_pitch_rad, s.pitch_rad);
     out.max_pitch_rad = std::max(out.max_pitch_rad, s.pitch_rad);
     if (s.pitch_saturated) out.pitch_saturated_s += dt_s;
+    if (s.position.z() < out.min_z_m) {
+      out.min_z_m = s.position.z();
+      out.min_z_t_s = s.t_s;
+    }
     if (!piece_corridor.empty()) {
       const std::size_t piece = trajectory.piece_at(s.t_s);
       const Aabb& box = corridors[static_cast<std::size_t>(piece_corridor[piece])];
@@ -108,6 +112,19 @@ std::vector<std::string> violations_of(const TrajectoryChecks& c, const Trajecto
     s << "clearance below the drone radius: " << c.min_clearance_m << " m from the cloud at t = "
       << std::setprecision(2) << c.min_clearance_t_s << " s near (" << p.x() << ", " << p.y() << ", " << p.z()
       << "), scene.drone_radius_m = " << std::setprecision(3) << config.scene.drone_radius_m << " m";
+    out.push_back(s.str());
+  }
+  const SceneConfig& scene = config.scene;
+  const double lowest = std::min(scene.ground_z_m + scene.drone_radius_m, scene.flight_floor_m());
+  if (scene.has_ground && c.min_z_m < lowest) {
+    const Vec3 p = at(c.min_z_t_s);
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(3);
+    s << "the flight goes too low: " << c.min_z_m - scene.ground_z_m << " m above scene.ground_z_m at t = "
+      << std::setprecision(2) << c.min_z_t_s << " s near (" << p.x() << ", " << p.y() << ", " << p.z()
+      << "), the lowest allowed " << std::setprecision(3) << lowest - scene.ground_z_m
+      << " m (the drone radius, or lower to leave a start below the ground)";
     out.push_back(s.str());
   }
   return out;

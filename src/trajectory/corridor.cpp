@@ -50,7 +50,10 @@ void split(const Vec3& a, const Vec3& b, const VoxelGrid& grid, const CorridorOp
   if (voxels_free(grid, lo, hi)) {
     Index3 glo = lo, ghi = hi;
     grow(grid, glo, ghi, static_cast<int>(std::floor(options.max_growth_m / grid.resolution())));
-    out.push_back({a, b, box_of_voxels(grid, glo, ghi), false});
+    Aabb box = box_of_voxels(grid, glo, ghi);
+    // Cut at the floor, but never above the stretch itself.
+    box.min.z() = std::max(box.min.z(), std::min(options.floor_z, std::min(a.z(), b.z())));
+    out.push_back({a, b, box, false});
     return;
   }
   if (depth >= options.max_split_depth || (b - a).norm() <= grid.resolution()) {

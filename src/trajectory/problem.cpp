@@ -97,7 +97,7 @@ TrajectoryProblem build_problem(const CoveragePath& path, const VoxelGrid& infla
   const auto& wps = path.waypoints;
   TrajectoryProblem problem;
   std::vector<KnotSeed> seeds;
-  const CorridorOptions options{tc.corridor_growth_m, 12};
+  const CorridorOptions options{tc.corridor_growth_m, 12, config.scene.flight_floor_m()};
   auto seed_of_waypoint = [&](std::size_t k, double along) {
     KnotSeed s;
     s.position = wps[k].pose.position;

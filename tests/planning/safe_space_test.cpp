@@ -45,6 +45,37 @@ TEST(SafeSpace, StraightWhenFreeDetourWhenBlocked) {
   EXPECT_NEAR(length, around.length_m, 1e-9);
 }
 
+// A wall 20 m wide and 10 m tall standing on the ground at z = 0, with no points below it (a
+// cloud cropped at the ground): between its two sides, close to the ground, the shortest detour
+// runs under it. With the flight floor it must go over or round, through voxel centres at or above
+// the floor.
+TEST(SafeSpace, DetoursKeepAboveTheFloor) {
+  VoxelMap map;
+  std::vector<Vec3> wall;
+  for (double x = -10.0; x <= 10.0; x += 0.1)
+    for (double z = 0.0; z <= 10.0; z += 0.1) wall.emplace_back(x, 0.0, z);
+  map.occupied = VoxelGrid(bounds_of(wall), 0.4, 3.0);
+  map.occupied.mark_points(wall);
+  map.inflated = map.occupied.inflated(0.3);
+  const Vec3 a(0.0, -2.0, 1.0), b(0.0, 2.0, 1.0);
+  const Leg under = SafeSpace(map).leg(a, b);
+  ASSERT_TRUE(under.reachable);
+  double lowest = 1.0;
+  for (const Vec3& v : under.via) lowest = std::min(lowest, v.z());
+  EXPECT_LT(lowest, 0.0) << "the world no longer tempts the search under the wall";
+  EXPECT_LT(under.length_m, 8.0);
+  const double floor_z = 0.8;
+  const SafeSpace space(map, floor_z);
+  const Leg leg = space.leg(a, b);
+  ASSERT_TRUE(leg.reachable);
+  ASSERT_FALSE(leg.via.empty());
+  for (const Vec3& v : leg.via) EXPECT_GE(v.z(), floor_z - 1e-9) << v.transpose();
+  EXPECT_GT(leg.length_m, 18.0);  // over (2 x 9.3 m) or round the wall's end (2 x 10.2 m)
+  // An end below the floor can still be left and reached (a start below the ground plane).
+  const Leg low = space.leg(Vec3(0.0, -2.0, -1.0), b);
+  EXPECT_TRUE(low.reachable);
+}
+
 TEST(SafeSpace, InternalVoxelsAreBlockedAndEnclosedGoalsUnreachable) {
   const auto scene = scenes::cylinder();
   VoxelMap map = test::map_of(scene, 0.4, 0.3);

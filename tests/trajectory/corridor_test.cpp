@@ -29,6 +29,21 @@ TEST(Corridor, FreeSpaceGivesOneBoxGrownByTheLimit) {
   EXPECT_NEAR(parts[0].box.max.z(), 2.5, 1e-9);
 }
 
+TEST(Corridor, BoxesStopAtTheFloorUnlessTheStretchIsLower) {
+  const VoxelGrid grid = empty_grid();
+  CorridorOptions options;
+  options.max_growth_m = 2.0;
+  options.floor_z = 0.3;
+  const auto high = build_corridors(Vec3(0.1, 0.1, 1.1), Vec3(4.1, 0.1, 1.1), grid, options);
+  ASSERT_EQ(high.size(), 1u);
+  EXPECT_NEAR(high[0].box.min.z(), 0.3, 1e-9) << "grown down to the floor, not the 2 m limit";
+  EXPECT_NEAR(high[0].box.max.z(), 3.5, 1e-9) << "the other faces grow as before";
+  const auto low = build_corridors(Vec3(0.1, 0.1, -0.9), Vec3(4.1, 0.1, 1.1), grid, options);
+  ASSERT_EQ(low.size(), 1u);
+  EXPECT_NEAR(low[0].box.min.z(), -0.9, 1e-9) << "a stretch below the floor keeps its own extent";
+  EXPECT_TRUE(contains(low[0].box, low[0].a));
+}
+
 TEST(Corridor, GrowthStopsAtOccupiedVoxels) {
   VoxelGrid grid = empty_grid();
   grid.set(grid.index_of(Vec3(0.2, 1.7, 0.2)), 1);  // one occupied voxel 1.5 m to the side

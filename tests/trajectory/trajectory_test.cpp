@@ -262,6 +262,33 @@ TEST(OptimiseTrajectory, APathThroughAnObstacleIsReportedNotHidden) {
   EXPECT_NE(r.violations.back().find("clearance"), std::string::npos) << r.violations.back();
 }
 
+// Viewpoints low over the ground, passed on the way up and down: the smooth flight through them
+// dips below them unless its corridors stop at the flight floor (ground + safe height, less half a
+// voxel); and a flight that does go low is reported.
+TEST(OptimiseTrajectory, TheFlightKeepsAboveTheFloor) {
+  const CoveragePath path = path_of({pass_through(0, 0, 1.5), viewpoint(4, 0, 1.5, 0, 0, 0), viewpoint(6, 0, 5, 0, 0, 1),
+                                     viewpoint(8, 0, 1.5, 0, 0, 2), viewpoint(10, 3, 1.5, 90, 0, 3),
+                                     viewpoint(12, 0, 1.5, 0, 0, 4)});
+  const World w = world(path, {});
+  PlannerConfig config;
+  const TrajectoryResult free = optimise_trajectory(path, w.inflated, w.cloud, config);
+  config.scene.has_ground = true;
+  config.scene.ground_z_m = 0.0;
+  config.scene.ground_safe_height_m = 1.5;
+  config.scene.start_m = Vec3(0, 0, 1.5);
+  const double floor_z = config.scene.flight_floor_m();
+  EXPECT_NEAR(floor_z, 1.5 - 0.5 * config.scene.map_resolution_m, 1e-12);
+  EXPECT_LT(free.checks.min_z_m, floor_z - 0.05) << "the test should tempt the flight below the floor";
+  const TrajectoryResult held = optimise_trajectory(path, w.inflated, w.cloud, config);
+  expect_flyable(path, held, config);
+  EXPECT_GE(held.checks.min_z_m, floor_z - 0.02);
+  // With the ground at 1.4 m, the flight that was not held comes within the drone radius of it.
+  config.scene.ground_z_m = 1.4;
+  const std::vector<std::string> low = violations_of(free.checks, free.trajectory, config);
+  ASSERT_FALSE(low.empty());
+  EXPECT_NE(low.back().find("too low"), std::string::npos) << low.back();
+}
+
 TEST(OptimiseTrajectory, TooShortAPathIsAnError) {
   const CoveragePath path = path_of({pass_through(0, 0, 0)});
   const World w = world(path, {});

@@ -36,6 +36,11 @@ struct SceneConfig {
   double drone_radius_m = 0.3;
   double map_resolution_m = 0.4;
 
+  // The lowest height the flight may take: with a ground, the ground plus its safe height, or the
+  // start if that is lower (BENCHMARK.md's MBS start lies below its ground plane), less half a map
+  // voxel, as the path's detours run through voxel centres. Minus infinity without a ground.
+  double flight_floor_m() const;
+
   template <class V> void visit(V&& v) {
     v("start_m", start_m); v("has_ground", has_ground); v("ground_z_m", ground_z_m);
     v("ground_safe_height_m", ground_safe_height_m); v("drone_radius_m", drone_radius_m);

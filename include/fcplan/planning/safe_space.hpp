@@ -6,11 +6,15 @@
 // A voxel is blocked when the map's inflated or internal grid marks it; the inflated grid keeps a
 // drone centred in a free voxel at least the drone radius from every cloud point, and a segment
 // through free voxels only keeps it too (up to the traversal's rounding at voxel corners).
-// Everything outside the grid is free. Queries are const and thread safe.
+// Everything outside the grid is free, except below a floor when one is given: detours then run
+// through voxel centres at or above it (the scene's flight floor, SceneConfig::flight_floor_m), so
+// that a path between two viewpoints above the ground cannot pass under it. Queries are const and
+// thread safe.
 #pragma once
 
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -33,7 +37,8 @@ class SafeSpace {
  public:
   // Keeps references to the map's grids (the map must outlive this object); no copy of them is
   // made unless the internal grid lies on another lattice.
-  explicit SafeSpace(const VoxelMap& map);
+  // `floor_z`: the lowest height a detour's voxel centres may take (none by default).
+  explicit SafeSpace(const VoxelMap& map, double floor_z = -std::numeric_limits<double>::infinity());
   ~SafeSpace();
   SafeSpace(const SafeSpace&) = delete;
   SafeSpace& operator=(const SafeSpace&) = delete;
@@ -88,7 +93,11 @@ class SafeSpace {
   // Search boxes up to this many cells reuse their thread's memory (MBS's windows: ~0.1-0.5 M).
   static constexpr double kReusedCells = 4.0e6;
 
+  // The lowest layer of voxels of `lattice` whose centres lie at or above floor_z_.
+  int floor_layer(const VoxelGrid& lattice) const;
+
   const VoxelGrid& inflated_;
+  double floor_z_;
   VoxelGrid resampled_;                 // the internal grid on the inflated grid's lattice, if needed
   // Twice as coarse: a cell is blocked when any of its 2 x 2 x 2 map voxels is. A search here visits
   // an eighth of the cells; a path found on it crosses free map voxels only (checked, else the

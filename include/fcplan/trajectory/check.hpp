@@ -27,6 +27,8 @@ struct TrajectoryChecks {
   // Nearest cloud point over the samples (infinite when the cloud is empty).
   double min_clearance_m = std::numeric_limits<double>::infinity(), min_clearance_t_s = 0.0;
   double max_corridor_excursion_m = 0.0;  // furthest any sample is outside its piece's corridor
+  // The lowest sample (infinite when the trajectory is empty).
+  double min_z_m = std::numeric_limits<double>::infinity(), min_z_t_s = 0.0;
 };
 
 // Samples at t = 0, dt, 2 dt, ... and the end. `corridors`/`piece_corridor` may be empty (no corridor
@@ -36,7 +38,9 @@ TrajectoryChecks check_trajectory(const Trajectory& trajectory, const KdTree& cl
                                   const std::vector<int>& piece_corridor, const PlannerConfig& config, double dt_s);
 
 // The violations of `checks` (limits exceeded by more than config.trajectory.limit_tolerance, pitch
-// outside the camera's range by more than that share of the bound, clearance below the drone radius).
+// outside the camera's range by more than that share of the bound, clearance below the drone radius,
+// and with a ground, a sample within the drone radius of it, or below the flight floor when the
+// start lies lower than the ground).
 std::vector<std::string> violations_of(const TrajectoryChecks& checks, const Trajectory& trajectory,
                                        const PlannerConfig& config);
 

@@ -4,6 +4,7 @@
 // least the drone radius from the cloud, so a trajectory inside its corridors is safe.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "fcplan/core/types.hpp"
@@ -14,6 +15,8 @@ namespace fcplan {
 struct CorridorOptions {
   double max_growth_m = 3.0;  // how far each face may move beyond the stretch's own voxels
   int max_split_depth = 12;   // halvings of a stretch whose bounding voxels are not all free
+  // No box reaches below this height, unless its stretch does (SceneConfig::flight_floor_m).
+  double floor_z = -std::numeric_limits<double>::infinity();
 };
 
 // A straight stretch a -> b and the corridor assigned to it.
