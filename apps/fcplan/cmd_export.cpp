@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -31,7 +32,7 @@ struct ExportFlags {
   std::string dir, origin, utm, offset, home, gimbal_range = "-90,30", autopilot = "px4", out;
   std::vector<std::string> formats;
   double heading_deg = 90.0, takeoff_height_m = 2.5, hold_s = 1.0;
-  double speed_mps = std::numeric_limits<double>::quiet_NaN();  // NaN: not given
+  std::optional<double> speed_mps;  // not given: the plan's limits.v_max_mps
   bool force = false;
   double acceptance_radius_m = 2.0, max_height_m = 120.0, max_leg_m = 1000.0;
   int max_items = 0;
@@ -103,12 +104,13 @@ io::Georeference georeference(const ExportFlags& f, const io::PlanFolder& plan) 
 io::MissionOptions mission_options(const ExportFlags& f, const io::PlanFolder& plan) {
   io::MissionOptions o;
   if (!f.home.empty()) o.home_m = vec3(f.home, "--home");
-  if (!std::isnan(f.speed_mps)) {
-    if (!(f.speed_mps > 0.0) || !std::isfinite(f.speed_mps))
-      throw InputError("--speed " + (std::ostringstream() << f.speed_mps).str() + ": the cruise speed must be above 0 m/s");
-    o.speed_mps = f.speed_mps;
-    if (plan.v_max_mps && f.speed_mps > *plan.v_max_mps + 1e-9)
-      spdlog::warn("--speed {} m/s is above the {} m/s (limits.v_max_mps) the plan was checked at", f.speed_mps,
+  if (f.speed_mps) {
+    const double speed = *f.speed_mps;
+    if (!(speed > 0.0) || !std::isfinite(speed))
+      throw InputError("--speed " + (std::ostringstream() << speed).str() + ": the cruise speed must be a number above 0 m/s");
+    o.speed_mps = speed;
+    if (plan.v_max_mps && speed > *plan.v_max_mps + 1e-9)
+      spdlog::warn("--speed {} m/s is above the {} m/s (limits.v_max_mps) the plan was checked at", speed,
                    *plan.v_max_mps);
   } else if (plan.v_max_mps)
     o.speed_mps = *plan.v_max_mps;

@@ -214,6 +214,9 @@ TEST(MissionCli, RejectedPlanNeedsForce) {
   r = run(dir.string() + " --origin 47.3977,8.5456,488 --format qgc --force --speed 0", dir);
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("--speed 0"), std::string::npos) << r.err;
+  r = run(dir.string() + " --origin 47.3977,8.5456,488 --format qgc --force --speed nan", dir);
+  EXPECT_EQ(r.code, 2) << "a NaN speed was taken as no speed given: " << r.err;
+  EXPECT_NE(r.err.find("--speed nan"), std::string::npos) << r.err;
 }
 
 }  // namespace
