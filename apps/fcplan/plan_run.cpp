@@ -117,10 +117,33 @@ int run_and_write(PlanRequest& rq) {
   io::StagedDir::check(rq.out_dir, inputs);
 
   spdlog::info("{}: {} points, planning", rq.input_name, cloud.points.size());
-  Plan plan = run_pipeline(cloud, config, PipelineOptions{rq.trajectory});
+  // Each stage's result as it comes: a large cloud takes minutes.
+  PipelineOptions options{rq.trajectory, {}};
+  options.on_stage = [&](PipelineStage stage, const Plan& p) {
+    switch (stage) {
+      case PipelineStage::kDecomposition:
+        spdlog::info("decomposition: {} subspace{} ({:.1f} ms)", p.decomposition.decomposition.subspace_count,
+                     p.decomposition.decomposition.subspace_count == 1 ? "" : "s", p.decomposition.time_ms);
+        break;
+      case PipelineStage::kViewpoints:
+        spdlog::info("viewpoints: {} ({:.1f} ms)", p.viewpoints.viewpoints.size(),
+                     p.viewpoints.map_time_ms + p.viewpoints.time_ms);
+        break;
+      case PipelineStage::kPlanning:
+#if FCPLAN_HAVE_PLANNING
+        spdlog::info("coverage path: {:.1f} m ({:.1f} ms); cloud to coverage path {:.1f} ms", p.planning->path.length_m,
+                     p.planning->timing.total_ms, rq.read_ms + p.path_total_ms);
+#endif
+        break;
+      case PipelineStage::kTrajectory:
+#if FCPLAN_HAVE_TRAJECTORY
+        spdlog::info("trajectory: {:.1f} s of flight ({:.1f} ms)", p.trajectory->execution_time_s, p.trajectory->time_ms);
+#endif
+        break;
+    }
+  };
+  Plan plan = run_pipeline(cloud, config, options);
   const double path_total_ms = rq.read_ms + plan.path_total_ms;
-  spdlog::info("{} subspaces, {} viewpoints; cloud to coverage path {:.1f} ms", plan.decomposition.decomposition.subspace_count,
-               plan.viewpoints.viewpoints.size(), path_total_ms);
 
   // Evaluation on the evaluation cloud (the input by default), in the local frame.
   eval::Metrics metrics;

@@ -10,9 +10,14 @@ Plan run_pipeline(const SurfaceCloud& cloud, const PlannerConfig& config, const 
   Plan plan;
   plan.decomposition = decompose(cloud, config.skeleton);  // IV
   plan.path_total_ms = plan.decomposition.time_ms;
+  const auto done = [&](PipelineStage stage) {
+    if (options.on_stage) options.on_stage(stage, plan);
+  };
+  done(PipelineStage::kDecomposition);
 #if FCPLAN_HAVE_VIEWPOINTS
   plan.viewpoints = generate_viewpoints(cloud, plan.decomposition, config);  // V
   plan.path_total_ms += plan.viewpoints.map_time_ms + plan.viewpoints.time_ms;
+  done(PipelineStage::kViewpoints);
 #else
   plan.stages_missing = {"viewpoints", "planning", "trajectory"};
   return plan;
@@ -22,17 +27,19 @@ Plan run_pipeline(const SurfaceCloud& cloud, const PlannerConfig& config, const 
                                      config);  // VI
   plan.path_total_ms += plan.planning->timing.total_ms;
   order_viewpoints_by_flight(plan.viewpoints.viewpoints, plan.planning->path);
+  done(PipelineStage::kPlanning);
 #else
   plan.stages_missing = {"planning", "trajectory"};
   return plan;
 #endif
 #if FCPLAN_HAVE_TRAJECTORY && FCPLAN_HAVE_PLANNING
-  if (options.trajectory)
+  if (options.trajectory) {
     plan.trajectory = optimise_trajectory(plan.planning->path, plan.viewpoints.map.inflated, cloud.points, config);
+    done(PipelineStage::kTrajectory);
+  }
 #else
   if (options.trajectory) plan.stages_missing = {"trajectory"};
 #endif
-  (void)options;
   return plan;
 }
 

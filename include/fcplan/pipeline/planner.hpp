@@ -2,6 +2,7 @@
 // struct the next stage reads. Values in, a Plan out; no I/O.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,8 +21,16 @@
 
 namespace fcplan {
 
+struct Plan;
+
+// The stages of run_pipeline, in order.
+enum class PipelineStage { kDecomposition, kViewpoints, kPlanning, kTrajectory };
+
 struct PipelineOptions {
   bool trajectory = true;  // optimise the trajectory after the coverage path
+  // Called after each stage with the plan so far (its result filled in), so that a caller can
+  // report progress on a long run; no stage waits on it.
+  std::function<void(PipelineStage, const Plan&)> on_stage;
 };
 
 struct Plan {
