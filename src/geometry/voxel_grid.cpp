@@ -1,5 +1,6 @@
 #include "fcplan/geometry/voxel_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fcplan/core/error.hpp"
@@ -27,6 +28,12 @@ Index3 VoxelGrid::index_of(const Vec3& p) const {
 
 Vec3 VoxelGrid::centre_of(const Index3& i) const {
   return origin_ + (i.cast<double>() + Vec3::Constant(0.5)) * resolution_;
+}
+
+int VoxelGrid::first_layer_at_or_above(double z) const {
+  // Centre of layer k: origin + (k + 0.5) resolution.
+  const double k = std::ceil((z - origin_.z()) / resolution_ - 0.5);
+  return static_cast<int>(std::clamp(k, -1.0e9, 1.0e9));
 }
 
 Index3 VoxelGrid::unlinear(std::size_t k) const {

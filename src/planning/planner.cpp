@@ -195,14 +195,18 @@ CoveragePath build_path(const std::vector<int>& stops, const std::vector<Viewpoi
   return path;
 }
 
-void check_reachable(const std::vector<int>& stops, const LegCache& legs) {
+void check_reachable(const std::vector<int>& stops, const LegCache& legs, const SceneConfig& scene) {
   for (std::size_t i = 0; i + 1 < stops.size(); ++i) {
     if (legs.reachable(stops[i], stops[i + 1])) continue;
     std::ostringstream s;
     const auto name = [](int stop) { return stop == kStart ? std::string("the start position") : "viewpoint " + std::to_string(stop); };
     s << "no collision-free path from " << name(stops[i]) << " at (" << legs.position(stops[i]).transpose() << ") to "
       << name(stops[i + 1]) << " at (" << legs.position(stops[i + 1]).transpose()
-      << "): the free space around them is enclosed; check scene.start_m and the viewpoints";
+      << "): the free space around them is enclosed";
+    if (scene.has_ground)
+      s << ", or joined only below the flight floor (scene.ground_z_m + scene.ground_safe_height_m, less half a "
+           "voxel; set scene.has_ground: false for a structure to fly under)";
+    s << "; check scene.start_m and the viewpoints";
     throw PlanningError(s.str());
   }
 }
@@ -245,7 +249,7 @@ PlanningResult plan_coverage_path(const std::vector<Viewpoint>& viewpoints, cons
   // still at its lower bound would be flown straight through the structure. A no-op when the
   // steps kept their legs exact, as they should.
   search_consecutive(stops, legs, result.timing.path_search_ms);
-  check_reachable(stops, legs);
+  check_reachable(stops, legs, config.scene);
   result.path = build_path(stops, viewpoints, legs);
   result.stats.pairs = legs.pairs();
   result.stats.blocked_pairs = legs.blocked();

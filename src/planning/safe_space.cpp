@@ -162,9 +162,7 @@ bool SafeSpace::polyline_free(const Vec3& a, const std::vector<Vec3>& centres, c
 
 int SafeSpace::floor_layer(const VoxelGrid& lattice) const {
   if (!std::isfinite(floor_z_)) return std::numeric_limits<int>::min();
-  // Centre of layer k: origin + (k + 0.5) resolution.
-  const double k = std::ceil((floor_z_ - lattice.origin().z()) / lattice.resolution() - 0.5);
-  return static_cast<int>(std::clamp(k, -1.0e9, 1.0e9));
+  return lattice.first_layer_at_or_above(floor_z_);
 }
 
 std::vector<Index3> SafeSpace::lattice_path(const VoxelGrid& lattice, const VoxelGrid* also, const Index3& s,

@@ -143,7 +143,7 @@ ViewpointResult generate_viewpoints(const SurfaceCloud& cloud, const Decompositi
   out.map = build_volumetric_map(cloud.points, config);
   const RayOwners owners = ray_owners(cloud.points.size(), decomposition.decomposition);
   mark_internal_space(cloud.points, owners, out.map);
-  out.enclosed_voxels = mark_enclosed_space(out.map);
+  out.enclosed_voxels = mark_enclosed_space(out.map, config.scene.flight_floor_m());
   out.map_time_ms = detail::ms_since(start);
   detail::Generator generator(cloud.points, decomposition.decomposition, config, out.map, owners);
   if (config.viewpoints.method == "paper") generator.run_paper(out);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 
 #include "fcplan/geometry/free_components.hpp"
 #include "fcplan/viewpoints/steps.hpp"
@@ -57,10 +58,19 @@ void mark_internal_space(const std::vector<Vec3>& points, const RayOwners& owner
 }
 
 // Free space that no free path connects to the grid's faces (geometry/free_components.hpp).
-std::size_t mark_enclosed_space(VoxelMap& map) {
+std::size_t mark_enclosed_space(VoxelMap& map, double floor_z) {
   LargeVector<std::uint8_t>& internal = map.internal.data();
   if (internal.size() != map.inflated.size()) return 0;  // no map (an empty cloud)
-  const FreeComponents free = free_components(map.inflated, &map.internal);
+  // The flight keeps above the floor, so the layers below it join no pockets: a bell standing on
+  // the ground, open only at its rim, encloses what it covers.
+  const int floor = std::isfinite(floor_z) ? std::min(map.inflated.first_layer_at_or_above(floor_z), map.inflated.dims().z()) : 0;
+  VoxelGrid below;
+  if (floor > 0) {
+    below = map.internal;
+    const std::size_t layer = static_cast<std::size_t>(map.inflated.dims().x()) * map.inflated.dims().y();
+    std::fill(below.data().begin(), below.data().begin() + static_cast<std::ptrdiff_t>(layer * floor), std::uint8_t{1});
+  }
+  const FreeComponents free = free_components(map.inflated, floor > 0 ? &below : &map.internal);
   const Index3 d = map.inflated.dims();
   std::size_t marked = 0;
   for (std::size_t row = 0; row + 1 < free.row_first.size(); ++row)

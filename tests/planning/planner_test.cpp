@@ -220,6 +220,42 @@ TEST(Planner, SmallInputs) {
   EXPECT_THROW(plan_coverage_path({}, w.skeleton, w.map, w.config), PlanningError);
 }
 
+// A bell: a 6 m box open at the bottom, standing on the ground (no ground points). A viewpoint
+// inside it is joined to one outside only under its rim: without a ground the flight goes there;
+// with one, that is below the flight floor, and the error says so.
+TEST(Planner, AViewpointReachableOnlyUnderTheGroundIsAnErrorThatNamesTheFloor) {
+  std::vector<Vec3> bell;
+  for (double a = -3.0; a <= 3.0 + 1e-9; a += 0.1) {
+    for (double b = -3.0; b <= 3.0 + 1e-9; b += 0.1) bell.emplace_back(a, b, 6.0);  // roof
+    for (double z = 0.0; z <= 6.0 + 1e-9; z += 0.1) {  // walls, from the ground (z = 0) to the roof
+      bell.emplace_back(a, -3.0, z), bell.emplace_back(a, 3.0, z);
+      bell.emplace_back(-3.0, a, z), bell.emplace_back(3.0, a, z);
+    }
+  }
+  VoxelMap map;
+  map.occupied = VoxelGrid(bounds_of(bell), 0.4, 3.0);
+  map.occupied.mark_points(bell);
+  map.inflated = map.occupied.inflated(0.3);
+  std::vector<Viewpoint> viewpoints(2);
+  viewpoints[0].pose = {Vec3(0.0, 0.0, 3.0), 0.0, 0.0};
+  viewpoints[1].pose = {Vec3(0.0, -8.0, 3.0), 0.0, 1.57};
+  PlannerConfig config;
+  config.scene.start_m = Vec3(0.0, -10.0, 3.0);
+  config.planning.return_home = false;
+  const PlanningResult under = plan_coverage_path(viewpoints, Skeleton{}, map, config);
+  double lowest = 1e9;
+  for (const Waypoint& w : under.path.waypoints) lowest = std::min(lowest, w.pose.position.z());
+  EXPECT_LT(lowest, 0.0) << "without a ground the only way in is under the rim";
+  config.scene.has_ground = true;
+  config.scene.ground_z_m = 0.0;
+  try {
+    plan_coverage_path(viewpoints, Skeleton{}, map, config);
+    ADD_FAILURE() << "planned a flight into the bell with a ground";
+  } catch (const PlanningError& e) {
+    EXPECT_NE(std::string(e.what()).find("flight floor"), std::string::npos) << e.what();
+  }
+}
+
 // Paper eq. 8: the slowest of flying, pitching and yawing, angles on the circle.
 TEST(Planner, TravelCostIsEquationEight) {
   LimitsConfig limits;  // 2 m/s, 1 rad/s

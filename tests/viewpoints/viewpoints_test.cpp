@@ -95,6 +95,25 @@ TEST(Viewpoints, FreeSpaceEnclosedByTheStructureIsMarkedInternal) {
   EXPECT_EQ(mark_enclosed_space(map), 0u);  // a second flood finds nothing more
 }
 
+// A bell: the box above without its bottom face, standing on the ground. Its inside opens only
+// below the ground: enclosed with the flight floor, open without it.
+TEST(Viewpoints, APocketOpenOnlyBelowTheFlightFloorIsEnclosed) {
+  std::vector<Vec3> bell;
+  scenes::add_box_surface({Vec3(0, 0, 0), Vec3(6, 6, 6), false}, 0.2, bell);  // no bottom face
+  PlannerConfig config;
+  config.scene.has_ground = true;
+  config.scene.ground_z_m = 0.0;
+  config.scene.start_m = Vec3(-5, 3, 1.5);
+  const Vec3 centre(3, 3, 3), outside(-1.5, 3, 3);
+  VoxelMap open = build_volumetric_map(bell, config);
+  EXPECT_EQ(mark_enclosed_space(open), 0u);
+  EXPECT_TRUE(open.is_free(centre));
+  VoxelMap held = build_volumetric_map(bell, config);
+  EXPECT_GT(mark_enclosed_space(held, config.scene.flight_floor_m()), 0u);
+  EXPECT_FALSE(held.is_free(centre));
+  EXPECT_TRUE(held.is_free(outside));
+}
+
 // Random voxel worlds dense enough to hold many pockets, some touching the grid's faces: the
 // run-based components mark exactly what a voxel-by-voxel flood from the faces does not reach.
 TEST(Viewpoints, EnclosedSpaceAgreesWithAVoxelFloodOnRandomWorlds) {

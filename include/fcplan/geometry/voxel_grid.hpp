@@ -35,6 +35,8 @@ class VoxelGrid {
     return (static_cast<std::size_t>(i.z()) * dims_.y() + i.y()) * dims_.x() + i.x();
   }
   Index3 unlinear(std::size_t k) const;
+  // The lowest layer (z index, possibly outside the grid) whose voxel centres lie at or above z.
+  int first_layer_at_or_above(double z) const;
 
   std::uint8_t get(const Index3& i) const { return inside(i) ? data_[linear(i)] : 0; }
   std::uint8_t at(const Vec3& p) const { return get(index_of(p)); }

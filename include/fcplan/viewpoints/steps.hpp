@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "fcplan/core/camera.hpp"
@@ -35,8 +36,10 @@ void mark_internal_space(const std::vector<Vec3>& points, const RayOwners& owner
 
 // Marks as internal every free voxel (neither inflated nor internal) that the free space outside
 // the grid cannot reach through face-adjacent free voxels: pockets enclosed by the inflated
-// structure, where a viewpoint could never be flown to. Returns how many voxels it marked.
-std::size_t mark_enclosed_space(VoxelMap& map);
+// structure, where a viewpoint could never be flown to. With a flight floor
+// (SceneConfig::flight_floor_m), the layers below it are taken as blocked: a pocket open only
+// below the floor is enclosed too. Returns how many voxels it marked.
+std::size_t mark_enclosed_space(VoxelMap& map, double floor_z = -std::numeric_limits<double>::infinity());
 
 // The viewpoint sampling ray through cloud point i: it leaves the surface at the point, pointing
 // away from the point's oriented skeleton point. False when the point has no owner.
