@@ -69,7 +69,7 @@ void CameraConfig::validate(std::vector<std::string>& problems) const {
 
 double SceneConfig::flight_floor_m() const {
   if (!has_ground) return -std::numeric_limits<double>::infinity();
-  return std::min(ground_z_m + ground_safe_height_m, start_m.z()) - 0.5 * map_resolution_m;
+  return ground_z_m + std::max(ground_safe_height_m - 0.5 * map_resolution_m, drone_radius_m);
 }
 
 void SceneConfig::validate(std::vector<std::string>& problems) const {

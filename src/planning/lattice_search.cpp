@@ -108,6 +108,7 @@ class OpenList {
 // thousands of rows (on MBS the full copies were ~15 % of A*'s time).
 struct SearchBox {
   Index3 base, dims, lo, hi, s, g;
+  int floor;  // rows below this layer are blocked, but for s and g
   long sy = 0, sz = 0;
   std::size_t n = 0, rows = 0;
   const VoxelGrid& blocked;
@@ -119,9 +120,9 @@ struct SearchBox {
   std::vector<std::uint32_t> needs;
 
   SearchBox(const VoxelGrid& blocked_, const VoxelGrid* also, const Index3& lo_, const Index3& hi_, const Index3& s_,
-            const Index3& g_)
+            const Index3& g_, int floor_)
       : base(lo_ - Index3::Ones()), dims(hi_ - lo_ + Index3::Constant(3)), lo(lo_), hi(hi_), s(s_), g(g_),
-        blocked(blocked_), also_blocked(also) {
+        floor(floor_), blocked(blocked_), also_blocked(also) {
     const double count = double(dims.x()) * dims.y() * dims.z();
     if (count > 4.0e8)
       throw PlanningError("path search box of " + std::to_string(dims.x()) + " x " + std::to_string(dims.y()) + " x " +
@@ -155,6 +156,12 @@ struct SearchBox {
     std::uint8_t* row = occ + r * static_cast<std::size_t>(sy);
     if (z == base.z() || z == hi.z() + 1 || y == base.y() || y == hi.y() + 1) {
       std::fill_n(row, dims.x(), std::uint8_t{1});
+      return;
+    }
+    if (z < floor) {  // below the floor: blocked, but for the ends themselves
+      std::fill_n(row, dims.x(), std::uint8_t{1});
+      if (s.y() == y && s.z() == z) row[s.x() - base.x()] = 0;
+      if (g.y() == y && g.z() == z) row[g.x() - base.x()] = 0;
       return;
     }
     std::fill_n(row, dims.x(), std::uint8_t{0});
@@ -200,8 +207,8 @@ constexpr std::uint8_t kNoMove = 0xff;
 // A* from s to g; empty, and `over_limit` set, after `pop_limit` cells when that is > 0.
 std::vector<Index3> search_from(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
                                 const Index3& hi, const Index3& s, const Index3& g, long pop_limit, bool& over_limit,
-                                AstarScratch& scratch) {
-  SearchBox box(blocked, also_blocked, lo, hi, s, g);
+                                AstarScratch& scratch, int floor) {
+  SearchBox box(blocked, also_blocked, lo, hi, s, g, floor);
   const std::vector<Move>& all = moves();
   constexpr float kInf = std::numeric_limits<float>::infinity();
   constexpr std::uint32_t kStamps = 1u << 24;
@@ -306,7 +313,7 @@ int lattice_enclosure(const VoxelGrid& blocked, const VoxelGrid* also_blocked, c
 
 std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
                                   const Index3& hi, const Index3& s, const Index3& g, bool* from_goal, long pop_limit,
-                                  bool* over_limit, AstarScratch* scratch) {
+                                  bool* over_limit, AstarScratch* scratch, int floor) {
   // A* toward an end in a pocket whose mouth faces away floods all the space in front of the
   // pocket before it finds the way round; from inside the pocket it leaves by the mouth and heads
   // straight for the other end. So the search starts at the more closed-in end (on MBS's
@@ -316,8 +323,8 @@ std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* als
   bool over = false;
   AstarScratch own;
   AstarScratch& memory = scratch ? *scratch : own;
-  std::vector<Index3> path = reverse ? search_from(blocked, also_blocked, lo, hi, g, s, pop_limit, over, memory)
-                                     : search_from(blocked, also_blocked, lo, hi, s, g, pop_limit, over, memory);
+  std::vector<Index3> path = reverse ? search_from(blocked, also_blocked, lo, hi, g, s, pop_limit, over, memory, floor)
+                                     : search_from(blocked, also_blocked, lo, hi, s, g, pop_limit, over, memory, floor);
   if (reverse) std::reverse(path.begin(), path.end());
   if (over_limit) *over_limit = over;
   return path;

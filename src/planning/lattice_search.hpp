@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "fcplan/core/large_buffer.hpp"
@@ -31,10 +32,12 @@ struct AstarScratch {
 // Empty when there is no such path. The search runs from the end that is more closed in (below);
 // `from_goal`, when given, tells whether it ran from g. With `pop_limit` > 0 it gives up after
 // that many cells, returns empty and sets `*over_limit` (given then). `scratch`: memory to reuse
-// (one search at a time), or null for memory of its own.
+// (one search at a time), or null for memory of its own. `floor`: the layers (z) below it are
+// blocked too, but for s and g.
 std::vector<Index3> lattice_astar(const VoxelGrid& blocked, const VoxelGrid* also_blocked, const Index3& lo,
                                   const Index3& hi, const Index3& s, const Index3& g, bool* from_goal = nullptr,
-                                  long pop_limit = 0, bool* over_limit = nullptr, AstarScratch* scratch = nullptr);
+                                  long pop_limit = 0, bool* over_limit = nullptr, AstarScratch* scratch = nullptr,
+                                  int floor = std::numeric_limits<int>::min());
 
 // How many of the 26 lattice directions from c meet a cell that `blocked` or `also_blocked` marks
 // within 8 cells (outside the grid is free, and c may lie outside it): how closed in c is.

@@ -160,18 +160,23 @@ bool SafeSpace::polyline_free(const Vec3& a, const std::vector<Vec3>& centres, c
   return segment_free(prev, b);
 }
 
-int SafeSpace::floor_layer(const VoxelGrid& lattice) const {
+int SafeSpace::search_floor(const VoxelGrid& lattice, const Vec3& a, const Vec3& b) const {
   if (!std::isfinite(floor_z_)) return std::numeric_limits<int>::min();
-  return lattice.first_layer_at_or_above(floor_z_);
+  int floor = lattice.first_layer_at_or_above(floor_z_);
+  // An end below the floor (a start lower than the ground) must be left and reached: that search
+  // may use the layers down to the end's own.
+  for (const Vec3& p : {a, b})
+    if (p.z() < floor_z_) floor = std::min(floor, lattice.index_of(p).z());
+  return floor;
 }
 
 std::vector<Index3> SafeSpace::lattice_path(const VoxelGrid& lattice, const VoxelGrid* also, const Index3& s,
-                                            const Index3& g, int windows) const {
+                                            const Index3& g, int windows, int floor) const {
   // The whole domain: the grid and both ends with a free rim (outside the grid all is free), cut
-  // at the floor (the layers below it are the search box's blocked rim), unless an end lies lower.
+  // at the floor (the layers below it are the box's blocked rim, or blocked rows beside an end's
+  // own cell when that lies below it).
   Index3 full_lo = s.cwiseMin(g).cwiseMin(Index3::Zero()) - Index3::Constant(2);
-  const int floor = std::min({floor_layer(lattice), s.z(), g.z()});
-  full_lo.z() = std::max(full_lo.z(), floor);
+  full_lo.z() = std::max(full_lo.z(), std::min({floor, s.z(), g.z()}));
   const Index3 full_hi = s.cwiseMax(g).cwiseMax(lattice.dims() - Index3::Ones()) + Index3::Constant(2);
   // Windows around the two ends, growing, then the whole domain: most detours stay close to the
   // straight line, and a search's cost grows with its box. A search that fails explores all its
@@ -194,11 +199,11 @@ std::vector<Index3> SafeSpace::lattice_path(const VoxelGrid& lattice, const Voxe
     // rare search of the whole domain does not leave every thread holding 9 bytes per cell of it.
     const double box_cells = (hi - lo + Index3::Constant(3)).cast<double>().prod();
     detail::AstarScratch* memory = box_cells <= kReusedCells ? &search_memory_->per_thread.local() : nullptr;
-    cells = detail::lattice_astar(lattice, also, lo, hi, s, g, nullptr, kPopsBeforeLabelling, &over, memory);
+    cells = detail::lattice_astar(lattice, also, lo, hi, s, g, nullptr, kPopsBeforeLabelling, &over, memory, floor);
     if (over) {
       long_searches_.fetch_add(1, std::memory_order_relaxed);
       if (separated_on(lattice, s, g)) return {};
-      cells = detail::lattice_astar(lattice, also, lo, hi, s, g, nullptr, 0, nullptr, memory);
+      cells = detail::lattice_astar(lattice, also, lo, hi, s, g, nullptr, 0, nullptr, memory, floor);
     }
     if (lo == full_lo && hi == full_hi) break;
   }
@@ -230,7 +235,7 @@ std::optional<std::vector<Vec3>> SafeSpace::mend(const Vec3& a, const std::vecto
     // One window only: a hop that cannot be mended close by is left to the search on the map.
     // Every centre of the mending path, its end voxels' too (a hop into or out of a voxel's centre
     // stays in that voxel; see below).
-    const std::vector<Index3> cells = lattice_path(inflated_, internal_, s, g, 1);
+    const std::vector<Index3> cells = lattice_path(inflated_, internal_, s, g, 1, search_floor(inflated_, hops[k], hops[k + 1]));
     if (cells.empty()) return std::nullopt;
     for (const Index3& c : cells) inner.push_back(inflated_.centre_of(c));
   }
@@ -251,7 +256,8 @@ std::optional<std::vector<Vec3>> SafeSpace::astar(const Vec3& a, const Vec3& b) 
     // They are labelled on the first coarse search that fails.
     if (cs != cg && !(have_coarse_components_.load(std::memory_order_acquire) && coarse_separated(cs, cg))) {
       std::vector<Vec3> path;
-      for (const Index3& c : lattice_path(coarse_, nullptr, cs, cg, 3)) path.push_back(coarse_.centre_of(c));
+      for (const Index3& c : lattice_path(coarse_, nullptr, cs, cg, 3, search_floor(coarse_, a, b)))
+        path.push_back(coarse_.centre_of(c));
       if (path.empty()) separated_on(coarse_, cs, cg);  // labels the coarse components
       if (!path.empty() && polyline_free(a, path, b)) return std::vector<Vec3>(path.begin() + 1, path.end() - 1);
       if (!path.empty()) {
@@ -260,7 +266,7 @@ std::optional<std::vector<Vec3>> SafeSpace::astar(const Vec3& a, const Vec3& b) 
       }
     }
   }
-  const std::vector<Index3> cells = lattice_path(inflated_, internal_, s, g, 3);
+  const std::vector<Index3> cells = lattice_path(inflated_, internal_, s, g, 3, search_floor(inflated_, a, b));
   if (cells.empty()) {
     separated_on(inflated_, s, g);  // labels the map's components
     return std::nullopt;

@@ -37,6 +37,10 @@ TrajectoryChecks check_trajectory(const Trajectory& trajectory, const KdTree& cl
   out.dt_s = dt_s;
   if (trajectory.empty()) return out;
   const std::vector<TrajectoryState> states = trajectory.sample_every(dt_s);
+  // With a ground, no sample may come within the drone radius of it, except in a corridor that
+  // reaches lower (a leg of a start below the ground), less the optimiser's slack at its faces.
+  const double ground_z = config.scene.ground_z_m + config.scene.drone_radius_m;
+  constexpr double kCorridorSlack = 0.05;
   out.min_pitch_rad = out.max_pitch_rad = states.front().pitch_rad;
   double skip_m = 0.0;  // path length that can pass before the clearance could beat the best found
   for (std::size_t k = 0; k < states.size(); ++k) {
@@ -53,10 +57,17 @@ TrajectoryChecks check_trajectory(const Trajectory& trajectory, const KdTree& cl
       out.min_z_m = s.position.z();
       out.min_z_t_s = s.t_s;
     }
+    double allowed = ground_z;
     if (!piece_corridor.empty()) {
       const std::size_t piece = trajectory.piece_at(s.t_s);
       const Aabb& box = corridors[static_cast<std::size_t>(piece_corridor[piece])];
       out.max_corridor_excursion_m = std::max(out.max_corridor_excursion_m, box_excursion(box, s.position));
+      allowed = std::min(allowed, box.min.z() - kCorridorSlack);
+    }
+    if (config.scene.has_ground && allowed - s.position.z() > out.ground_intrusion_m) {
+      out.ground_intrusion_m = allowed - s.position.z();
+      out.ground_intrusion_t_s = s.t_s;
+      out.ground_allowed_z_m = allowed;
     }
     if (cloud.empty()) continue;
     if (k > 0) skip_m -= (s.position - states[k - 1].position).norm();
@@ -115,16 +126,15 @@ std::vector<std::string> violations_of(const TrajectoryChecks& c, const Trajecto
     out.push_back(s.str());
   }
   const SceneConfig& scene = config.scene;
-  const double lowest = std::min(scene.ground_z_m + scene.drone_radius_m, scene.flight_floor_m());
-  if (scene.has_ground && c.min_z_m < lowest) {
-    const Vec3 p = at(c.min_z_t_s);
+  if (scene.has_ground && c.ground_intrusion_m > 0.0) {
+    const Vec3 p = at(c.ground_intrusion_t_s);
     std::ostringstream s;
     s.setf(std::ios::fixed);
     s.precision(3);
-    s << "the flight goes too low: " << c.min_z_m - scene.ground_z_m << " m above scene.ground_z_m at t = "
-      << std::setprecision(2) << c.min_z_t_s << " s near (" << p.x() << ", " << p.y() << ", " << p.z()
-      << "), the lowest allowed " << std::setprecision(3) << lowest - scene.ground_z_m
-      << " m (the drone radius, or lower to leave a start below the ground)";
+    s << "the flight goes too low: " << p.z() - scene.ground_z_m << " m above scene.ground_z_m at t = "
+      << std::setprecision(2) << c.ground_intrusion_t_s << " s near (" << p.x() << ", " << p.y() << ", " << p.z()
+      << "), " << std::setprecision(3) << c.ground_intrusion_m << " m below the lowest allowed there ("
+      << c.ground_allowed_z_m - scene.ground_z_m << " m: scene.drone_radius_m, or lower on the legs of a start below the ground)";
     out.push_back(s.str());
   }
   return out;

@@ -71,9 +71,12 @@ TEST(SafeSpace, DetoursKeepAboveTheFloor) {
   ASSERT_FALSE(leg.via.empty());
   for (const Vec3& v : leg.via) EXPECT_GE(v.z(), floor_z - 1e-9) << v.transpose();
   EXPECT_GT(leg.length_m, 18.0);  // over (2 x 9.3 m) or round the wall's end (2 x 10.2 m)
-  // An end below the floor can still be left and reached (a start below the ground plane).
-  const Leg low = space.leg(Vec3(0.0, -2.0, -1.0), b);
-  EXPECT_TRUE(low.reachable);
+  // An end below the floor can still be left and reached (a start below the ground plane), and
+  // that leg goes no lower than the end's own voxel.
+  const Vec3 low_end(0.0, -2.0, -1.0);
+  const Leg low = space.leg(low_end, b);
+  ASSERT_TRUE(low.reachable);
+  for (const Vec3& v : low.via) EXPECT_GE(v.z(), low_end.z() - map.inflated.resolution() - 1e-9);  // a coarse half cell
 }
 
 TEST(SafeSpace, InternalVoxelsAreBlockedAndEnclosedGoalsUnreachable) {
@@ -115,6 +118,33 @@ VoxelMap box_world(std::mt19937_64& rng, int boxes = 25) {
         for (int x = lo.x(); x < std::min(d.x(), lo.x() + size.x()); ++x) map.inflated.set({x, y, z}, 1);
   }
   return map;
+}
+
+// Random worlds, a floor at a random height and ends anywhere at or above it: no detour, whether
+// found on the coarse lattice (whose cells of ends near the floor can lie a layer below it), mended
+// or searched on the map's, passes below the floor by more than its ends' own voxels allow.
+TEST(SafeSpace, DetoursInRandomWorldsKeepAboveTheFloor) {
+  std::mt19937_64 rng(23);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  int detours = 0;
+  for (int world = 0; world < 6; ++world) {
+    const VoxelMap map = box_world(rng);
+    const double floor_z = uniform(-0.5, 3.0);
+    const SafeSpace space(map, floor_z);
+    for (int pair = 0; pair < 100; ++pair) {
+      Vec3 end[2];
+      for (Vec3& e : end)  // every other pair with its ends just above the floor
+        do e = Vec3(uniform(0, 12), uniform(0, 10), uniform(floor_z, pair % 2 ? floor_z + 0.8 : 6.0));
+        while (space.blocked(e));
+      const Leg leg = space.leg(end[0], end[1]);
+      if (!leg.reachable) continue;
+      detours += leg.searched;
+      for (const Vec3& v : leg.via)
+        EXPECT_GE(v.z(), floor_z - 0.5 * map.inflated.resolution() - 1e-9)
+            << "world " << world << " pair " << pair << " floor " << floor_z << " via " << v.transpose();
+    }
+  }
+  EXPECT_GT(detours, 200);
 }
 
 // Random worlds of blocked boxes, ends at free voxel centres: every leg is free segment by segment

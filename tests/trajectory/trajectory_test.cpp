@@ -13,6 +13,8 @@
 #include "fcplan/core/angles.hpp"
 #include "fcplan/core/error.hpp"
 #include "fcplan/scenes/synthetic.hpp"
+#include "fcplan/geometry/kdtree.hpp"
+#include "fcplan/trajectory/check.hpp"
 #include "fcplan/trajectory/corridor.hpp"
 #include "fcplan/trajectory/optimise.hpp"
 
@@ -282,11 +284,40 @@ TEST(OptimiseTrajectory, TheFlightKeepsAboveTheFloor) {
   const TrajectoryResult held = optimise_trajectory(path, w.inflated, w.cloud, config);
   expect_flyable(path, held, config);
   EXPECT_GE(held.checks.min_z_m, floor_z - 0.02);
-  // With the ground at 1.4 m, the flight that was not held comes within the drone radius of it.
-  config.scene.ground_z_m = 1.4;
-  const std::vector<std::string> low = violations_of(free.checks, free.trajectory, config);
-  ASSERT_FALSE(low.empty());
-  EXPECT_NE(low.back().find("too low"), std::string::npos) << low.back();
+  EXPECT_LE(held.checks.ground_intrusion_m, 0.0);
+  // The flight that was not held, checked against this ground: at 0.48 m it stays more than the
+  // drone radius above it, so it passes; against a ground at 0.3 m it comes within 0.3 m of it.
+  const KdTree no_cloud;
+  const double dt = config.trajectory.check_dt_s;
+  EXPECT_TRUE(violations_of(check_trajectory(free.trajectory, no_cloud, {}, {}, config, dt), free.trajectory, config).empty());
+  config.scene.ground_z_m = 0.3;
+  const TrajectoryChecks low = check_trajectory(free.trajectory, no_cloud, {}, {}, config, dt);
+  EXPECT_NEAR(low.ground_allowed_z_m, 0.3 + config.scene.drone_radius_m, 1e-12);
+  EXPECT_NEAR(low.ground_intrusion_m, 0.6 - free.checks.min_z_m, 0.01);
+  const std::vector<std::string> v = violations_of(low, free.trajectory, config);
+  ASSERT_FALSE(v.empty());
+  EXPECT_NE(v.back().find("too low"), std::string::npos) << v.back();
+}
+
+// A start below the ground (as BENCHMARK.md's MBS start is): its legs may fly lower, inside their
+// corridors, and are not reported; the rest of the flight keeps the floor.
+TEST(OptimiseTrajectory, ALowStartsLegsMayGoLowerTheRestKeepsTheFloor) {
+  const CoveragePath path = path_of({pass_through(0, 0, -3.0), viewpoint(6, 0, 1.5, 0, 0, 0),
+                                     viewpoint(8, 0, 5, 0, 0, 1), viewpoint(10, 0, 1.5, 0, 0, 2),
+                                     viewpoint(12, 3, 1.5, 90, 0, 3)});
+  const World w = world(path, {});
+  PlannerConfig config;
+  config.scene.has_ground = true;
+  config.scene.ground_z_m = 0.0;
+  config.scene.start_m = Vec3(0, 0, -3.0);
+  const TrajectoryResult r = optimise_trajectory(path, w.inflated, w.cloud, config);
+  expect_flyable(path, r, config);
+  EXPECT_NEAR(r.checks.min_z_m, -3.0, 0.01);
+  EXPECT_LE(r.checks.ground_intrusion_m, 0.0);
+  // After the first viewpoint, at or above the floor.
+  const double floor_z = config.scene.flight_floor_m();
+  for (const TrajectoryState& s : r.samples)
+    if (s.t_s >= r.waypoint_times_s[1]) EXPECT_GE(s.position.z(), floor_z - 0.02) << "t = " << s.t_s;
 }
 
 TEST(OptimiseTrajectory, TooShortAPathIsAnError) {

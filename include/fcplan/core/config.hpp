@@ -36,9 +36,11 @@ struct SceneConfig {
   double drone_radius_m = 0.3;
   double map_resolution_m = 0.4;
 
-  // The lowest height the flight may take: with a ground, the ground plus its safe height, or the
-  // start if that is lower (BENCHMARK.md's MBS start lies below its ground plane), less half a map
-  // voxel, as the path's detours run through voxel centres. Minus infinity without a ground.
+  // The lowest height the flight between viewpoints may take: with a ground, the ground plus its
+  // safe height less half a map voxel (a viewpoint's voxel centre is at or above it), and at least
+  // the drone radius above the ground. Legs that leave or reach a start below it (BENCHMARK.md's
+  // MBS start lies below its ground plane) go lower, down to the start. Minus infinity without a
+  // ground.
   double flight_floor_m() const;
 
   template <class V> void visit(V&& v) {

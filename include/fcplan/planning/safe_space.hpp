@@ -6,10 +6,11 @@
 // A voxel is blocked when the map's inflated or internal grid marks it; the inflated grid keeps a
 // drone centred in a free voxel at least the drone radius from every cloud point, and a segment
 // through free voxels only keeps it too (up to the traversal's rounding at voxel corners).
-// Everything outside the grid is free, except below a floor when one is given: detours then run
-// through voxel centres at or above it (the scene's flight floor, SceneConfig::flight_floor_m), so
-// that a path between two viewpoints above the ground cannot pass under it. Queries are const and
-// thread safe.
+// Everything outside the grid is free, except below a floor when one is given (the scene's flight
+// floor, SceneConfig::flight_floor_m): a detour then passes through voxel centres at or above it,
+// but for the centres of its ends' own voxels, so that a path between two viewpoints above the
+// ground cannot pass under it. A detour from an end below the floor (a start lower than the
+// ground) may use the layers down to that end's. Queries are const and thread safe.
 #pragma once
 
 #include <atomic>
@@ -69,8 +70,9 @@ class SafeSpace {
   std::optional<std::vector<Vec3>> astar(const Vec3& a, const Vec3& b) const;
   // The same on `lattice` (the map's, or the coarse one) with `also` blocked too: up to `windows`
   // boxes (at most 3) growing around the ends, the third the whole domain.
+  // `floor`: search_floor's layer, below which only the ends' own cells may be entered.
   std::vector<Index3> lattice_path(const VoxelGrid& lattice, const VoxelGrid* also, const Index3& s, const Index3& g,
-                                   int windows) const;
+                                   int windows, int floor) const;
   // A coarse path (cell centres, ends included) from a to b with its failing hops replaced by
   // short searches on the map's lattice, in the form astar() returns; nullopt when a hop cannot be
   // mended within one window.
@@ -93,8 +95,9 @@ class SafeSpace {
   // Search boxes up to this many cells reuse their thread's memory (MBS's windows: ~0.1-0.5 M).
   static constexpr double kReusedCells = 4.0e6;
 
-  // The lowest layer of voxels of `lattice` whose centres lie at or above floor_z_.
-  int floor_layer(const VoxelGrid& lattice) const;
+  // The lowest layer of `lattice` a search from a to b may pass through: that of the voxel centres
+  // at or above floor_z_, or lower, down to an end's own layer, when that end lies below floor_z_.
+  int search_floor(const VoxelGrid& lattice, const Vec3& a, const Vec3& b) const;
 
   const VoxelGrid& inflated_;
   double floor_z_;

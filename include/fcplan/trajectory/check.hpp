@@ -29,6 +29,11 @@ struct TrajectoryChecks {
   double max_corridor_excursion_m = 0.0;  // furthest any sample is outside its piece's corridor
   // The lowest sample (infinite when the trajectory is empty).
   double min_z_m = std::numeric_limits<double>::infinity(), min_z_t_s = 0.0;
+  // With a ground: how far the worst sample lies below the lowest height allowed there, the ground
+  // plus the drone radius, or its corridor's floor where that is lower (the legs of a start below
+  // the ground); not above 0 when none does.
+  double ground_intrusion_m = -std::numeric_limits<double>::infinity(), ground_intrusion_t_s = 0.0;
+  double ground_allowed_z_m = 0.0;  // the lowest height allowed at that sample
 };
 
 // Samples at t = 0, dt, 2 dt, ... and the end. `corridors`/`piece_corridor` may be empty (no corridor
@@ -39,8 +44,8 @@ TrajectoryChecks check_trajectory(const Trajectory& trajectory, const KdTree& cl
 
 // The violations of `checks` (limits exceeded by more than config.trajectory.limit_tolerance, pitch
 // outside the camera's range by more than that share of the bound, clearance below the drone radius,
-// and with a ground, a sample within the drone radius of it, or below the flight floor when the
-// start lies lower than the ground).
+// and with a ground, a sample within the drone radius of it outside the legs of a start that lies
+// lower).
 std::vector<std::string> violations_of(const TrajectoryChecks& checks, const Trajectory& trajectory,
                                        const PlannerConfig& config);
 
