@@ -121,6 +121,7 @@ json trajectory_report(const TrajectoryResult& r, const PlannerConfig& config) {
         {"drone_radius_m", config.scene.drone_radius_m},
         {"max_corridor_excursion_m", c.max_corridor_excursion_m},
         {"min_height_above_ground_m", config.scene.has_ground ? json(number(c.min_z_m - config.scene.ground_z_m)) : json(nullptr)},
+        {"ground_intrusion_m", config.scene.has_ground ? json(number(c.ground_intrusion_m)) : json(nullptr)},
         {"tolerance", config.trajectory.limit_tolerance}}},
       {"violations", r.violations},
       {"notes", r.notes},

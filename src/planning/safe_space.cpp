@@ -162,11 +162,17 @@ bool SafeSpace::polyline_free(const Vec3& a, const std::vector<Vec3>& centres, c
 
 int SafeSpace::search_floor(const VoxelGrid& lattice, const Vec3& a, const Vec3& b) const {
   if (!std::isfinite(floor_z_)) return std::numeric_limits<int>::min();
-  int floor = lattice.first_layer_at_or_above(floor_z_);
+  const int layer = lattice.first_layer_at_or_above(floor_z_);
+  int floor = layer;
   // An end below the floor (a start lower than the ground) must be left and reached: that search
-  // may use the layers down to the end's own.
-  for (const Vec3& p : {a, b})
-    if (p.z() < floor_z_) floor = std::min(floor, lattice.index_of(p).z());
+  // may use the layers down to the end's own. On the map's lattice so may an end just above the
+  // floor whose voxel lies in the layer below (its centres are at most half a voxel under the
+  // floor): from a voxel in a blocked row only a straight climb is left, and a slab above it would
+  // cut it off. The coarse lattice keeps its floor: a search that fails there runs on the map's.
+  for (const Vec3& p : {a, b}) {
+    const int z = lattice.index_of(p).z();
+    if (p.z() < floor_z_ || (&lattice == &inflated_ && z < layer)) floor = std::min(floor, z);
+  }
   return floor;
 }
 

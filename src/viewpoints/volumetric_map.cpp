@@ -101,7 +101,10 @@ SafetyModel::SafetyModel(const VoxelMap& map, const SurfaceUnits& units, const s
       units_(units),
       points_(points),
       has_ground_(config.scene.has_ground),
-      min_z_(config.scene.ground_z_m + config.scene.ground_safe_height_m),
+      // At or above the flight floor by half a voxel, so that a viewpoint's voxel centre is at or
+      // above it (this binds only when the safe height is below the drone radius + half a voxel).
+      min_z_(std::max(config.scene.ground_z_m + config.scene.ground_safe_height_m,
+                      config.scene.flight_floor_m() + 0.5 * config.scene.map_resolution_m)),
       clearance_m_(config.viewpoints.min_clearance_m) {}
 
 SafetyModel::Verdict SafetyModel::check(const Vec3& p) const {

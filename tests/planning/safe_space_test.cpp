@@ -120,6 +120,30 @@ VoxelMap box_world(std::mt19937_64& rng, int boxes = 25) {
   return map;
 }
 
+// An end just above the floor whose voxel lies in the layer below the floor's (the floor in the
+// upper half of a voxel), a slab right above that voxel and a wall between the ends: from a voxel
+// in a blocked row only a straight climb is left, and the slab cuts it off. The search on the
+// map's lattice may then use the end's own layer, whose centres lie under the floor by less than
+// half a voxel.
+TEST(SafeSpace, AnEndJustAboveTheFloorWithASlabOverItIsReached) {
+  VoxelMap map;
+  map.inflated = VoxelGrid(Aabb{Vec3::Zero(), Vec3(8, 4, 4)}, 0.4, 0.0);
+  map.internal = VoxelGrid(Aabb{Vec3::Zero(), Vec3(8, 4, 4)}, 0.4, 0.0);
+  const Index3 d = map.inflated.dims();
+  for (int z = 0; z < d.z(); ++z)
+    for (int y = 0; y < d.y(); ++y) map.inflated.set({10, y, z}, 1);  // a wall across the grid at x = 4 m
+  const double floor_z = 1.5;  // layer 3 spans 1.2-1.6 m, its centre 1.4 m below the floor
+  const Vec3 a(1.0, 2.0, 1.55), b(7.0, 2.0, 1.55);
+  const Index3 ia = map.inflated.index_of(a);
+  ASSERT_EQ(ia.z(), 3);
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy) map.inflated.set(ia + Index3(dx, dy, 1), 1);  // the slab
+  const SafeSpace space(map, floor_z);
+  const Leg leg = space.leg(a, b);
+  ASSERT_TRUE(leg.reachable);
+  for (const Vec3& v : leg.via) EXPECT_GE(v.z(), floor_z - 0.2 - 1e-9) << v.transpose();
+}
+
 // Random worlds, a floor at a random height and ends anywhere at or above it: no detour, whether
 // found on the coarse lattice (whose cells of ends near the floor can lie a layer below it), mended
 // or searched on the map's, passes below the floor by more than its ends' own voxels allow.

@@ -316,8 +316,12 @@ TEST(OptimiseTrajectory, ALowStartsLegsMayGoLowerTheRestKeepsTheFloor) {
   EXPECT_LE(r.checks.ground_intrusion_m, 0.0);
   // After the first viewpoint, at or above the floor.
   const double floor_z = config.scene.flight_floor_m();
-  for (const TrajectoryState& s : r.samples)
-    if (s.t_s >= r.waypoint_times_s[1]) EXPECT_GE(s.position.z(), floor_z - 0.02) << "t = " << s.t_s;
+  EXPECT_NEAR(floor_z, 1.5 - 0.5 * config.scene.map_resolution_m, 1e-12) << "the floor is not the start's";
+  for (const TrajectoryState& s : r.samples) {
+    if (s.t_s >= r.waypoint_times_s[1]) {
+      EXPECT_GE(s.position.z(), floor_z - 0.02) << "t = " << s.t_s;
+    }
+  }
 }
 
 TEST(OptimiseTrajectory, TooShortAPathIsAnError) {
