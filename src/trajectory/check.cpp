@@ -39,7 +39,7 @@ TrajectoryChecks check_trajectory(const Trajectory& trajectory, const KdTree& cl
   const std::vector<TrajectoryState> states = trajectory.sample_every(dt_s);
   // With a ground, no sample may come within the drone radius of it, except in a corridor that
   // reaches lower (a leg of a start below the ground), less the optimiser's slack at its faces.
-  const double ground_z = config.scene.ground_z_m + config.scene.drone_radius_m;
+  const double above_ground_z = config.scene.ground_z_m + config.scene.drone_radius_m;
   constexpr double kCorridorSlack = 0.05;
   out.min_pitch_rad = out.max_pitch_rad = states.front().pitch_rad;
   double skip_m = 0.0;  // path length that can pass before the clearance could beat the best found
@@ -57,7 +57,7 @@ TrajectoryChecks check_trajectory(const Trajectory& trajectory, const KdTree& cl
       out.min_z_m = s.position.z();
       out.min_z_t_s = s.t_s;
     }
-    double allowed = ground_z;
+    double allowed = above_ground_z;
     if (!piece_corridor.empty()) {
       const std::size_t piece = trajectory.piece_at(s.t_s);
       const Aabb& box = corridors[static_cast<std::size_t>(piece_corridor[piece])];
