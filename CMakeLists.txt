@@ -39,7 +39,7 @@ endif()
 # Each stage folder is globbed, so adding a file to a stage needs no edit here.
 file(GLOB_RECURSE FCPLAN_CORE_SOURCES CONFIGURE_DEPENDS
   src/core/*.cpp src/geometry/*.cpp src/skeleton/*.cpp src/viewpoints/*.cpp
-  src/planning/*.cpp src/trajectory/*.cpp src/eval/*.cpp src/pipeline/*.cpp src/scenes/*.cpp)
+  src/planning/*.cpp src/trajectory/*.cpp src/eval/*.cpp src/pipeline/*.cpp src/scenes/*.cpp src/mission/*.cpp)
 add_library(fcplan ${FCPLAN_CORE_SOURCES})
 add_library(fcplan::fcplan ALIAS fcplan)
 target_include_directories(fcplan PUBLIC

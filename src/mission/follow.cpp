@@ -1,0 +1,281 @@
+#include "fcplan/mission/follow.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "fcplan/core/angles.hpp"
+#include "fcplan/core/error.hpp"
+
+namespace fcplan::mission {
+namespace {
+
+double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double l2 = ab.squaredNorm();
+  if (l2 == 0.0) return (p - a).norm();
+  const double t = std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
+  return (p - (a + t * ab)).norm();
+}
+
+// The trajectory sampled every dt, with the photo instants added, and which sample is which photo.
+struct Samples {
+  std::vector<TrajectoryState> states;
+  std::vector<int> photo;  // per sample, the photo taken there or -1
+};
+
+Samples sample(const Trajectory& trajectory, const std::vector<Photo>& photos, double dt_s) {
+  struct Instant {
+    double t;
+    int photo;
+  };
+  const double total = trajectory.duration_s();
+  std::vector<Instant> instants;
+  const auto n = static_cast<std::size_t>(std::floor(total / dt_s + 1e-9));
+  instants.reserve(n + photos.size() + 2);
+  for (std::size_t k = 0; k <= n; ++k) instants.push_back({std::min(static_cast<double>(k) * dt_s, total), -1});
+  instants.push_back({total, -1});
+  for (std::size_t p = 0; p < photos.size(); ++p) instants.push_back({photos[p].t_s, static_cast<int>(p)});
+  std::stable_sort(instants.begin(), instants.end(), [](const Instant& a, const Instant& b) { return a.t < b.t; });
+  // A grid instant within a microsecond of another instant adds nothing; photos are never merged.
+  std::vector<Instant> unique;
+  for (const Instant& in : instants) {
+    if (!unique.empty() && in.t - unique.back().t < 1e-6) {
+      if (in.photo < 0) continue;
+      if (unique.back().photo < 0) {
+        unique.back() = in;
+        continue;
+      }
+    }
+    unique.push_back(in);
+  }
+  Samples s;
+  s.states.reserve(unique.size());
+  for (const Instant& in : unique) {
+    s.states.push_back(trajectory.sample(in.t));
+    s.photo.push_back(in.photo);
+  }
+  return s;
+}
+
+void check_inputs(const Trajectory& trajectory, const std::vector<Photo>& photos, const FollowConfig& c) {
+  std::vector<std::string> problems;
+  if (!(c.tolerance_m > 0.0)) problems.push_back("follow tolerance_m must be > 0 m");
+  if (!(c.sample_dt_s > 0.0)) problems.push_back("follow sample_dt_s must be > 0 s");
+  if (!(c.min_corner_radius_m > 0.0) || !(c.min_corner_radius_m <= c.photo_corner_radius_m) ||
+      !(c.min_corner_radius_m <= c.max_corner_radius_m))
+    problems.push_back("follow corner radii must satisfy 0 < min_corner_radius_m <= photo_corner_radius_m, "
+                       "max_corner_radius_m");
+  if (!(c.speed_step_mps > 0.0)) problems.push_back("follow speed_step_mps must be > 0 m/s");
+  if (!problems.empty()) throw ConfigError(problems);
+  if (trajectory.empty()) throw InputError("the trajectory has no pieces: there is nothing to follow");
+  for (std::size_t p = 0; p < photos.size(); ++p) {
+    const double t = photos[p].t_s;
+    if (!(t >= 0.0 && t <= trajectory.duration_s() + 1e-9) || (p > 0 && t < photos[p - 1].t_s)) {
+      std::ostringstream m;
+      m << "photo " << p << " at t = " << t << " s is out of time order or outside the trajectory's 0.."
+        << trajectory.duration_s() << " s; photos must follow the trajectory in time order";
+      throw InputError(m.str());
+    }
+  }
+}
+
+// The greedy reduction: indices of the samples kept as waypoints.
+class Reduction {
+ public:
+  Reduction(const Samples& s, const LegClearance& clearance, double tolerance_m)
+      : s_(s), clearance_(clearance), tolerance_(tolerance_m) {}
+
+  std::vector<std::size_t> run(int& forced) {
+    std::vector<std::size_t> kept{0};
+    const std::size_t last = s_.states.size() - 1;
+    std::size_t a = 0;
+    while (a < last) {
+      std::size_t stop = a + 1;  // the next sample that must be kept: a photo or the end
+      while (stop < last && s_.photo[stop] < 0) ++stop;
+      const std::vector<std::size_t> legs = balanced(a, stop, forced);
+      kept.insert(kept.end(), legs.begin(), legs.end());
+      a = stop;
+    }
+    return kept;
+  }
+
+  double deviation(std::size_t i, std::size_t j) const {
+    double worst = 0.0;
+    for (std::size_t m = i + 1; m < j; ++m)
+      worst = std::max(worst, point_segment_distance(pos(m), pos(i), pos(j)));
+    return worst;
+  }
+
+ private:
+  // The ends of the legs from a to b (b included): as few as the greedy reach forward finds, and
+  // of the ways to place them between where the greedy reach forward and the greedy reach
+  // backward put them (both, and points a quarter, half and three quarters between), the valid
+  // one whose shortest leg is longest: a short leg leaves little room to turn (the corner radius
+  // is a share of it).
+  std::vector<std::size_t> balanced(std::size_t a, std::size_t b, int& forced) const {
+    int unused = 0;
+    const std::vector<std::size_t> forward = reach(a, b, +1, forced);
+    const std::vector<std::size_t> backward = reach(b, a, -1, unused);  // from b down to a
+    const std::size_t n = forward.size();
+    if (backward.size() != n || n < 2) return forward;
+    const auto shortest = [&](const std::vector<std::size_t>& ends) {
+      double d = std::numeric_limits<double>::infinity();
+      std::size_t from = a;
+      for (std::size_t e : ends) {
+        d = std::min(d, (pos(e) - pos(from)).norm());
+        from = e;
+      }
+      return d;
+    };
+    std::vector<std::size_t> best = forward;
+    double best_shortest = shortest(forward);
+    for (const double share : {1.0, 0.5, 0.25, 0.75}) {
+      std::vector<std::size_t> ends(n, b);
+      for (std::size_t k = 0; k + 1 < n; ++k) {
+        const double f = static_cast<double>(forward[k]), g = static_cast<double>(backward[n - 2 - k]);
+        ends[k] = static_cast<std::size_t>(std::llround(f + share * (g - f)));
+      }
+      const double d = shortest(ends);
+      if (d <= best_shortest || !valid(a, ends)) continue;
+      best = ends;
+      best_shortest = d;
+    }
+    return best;
+  }
+
+  bool valid(std::size_t from, const std::vector<std::size_t>& ends) const {
+    for (std::size_t e : ends) {
+      if (e <= from || !within_tolerance(from, e) || !clear(from, e)) return false;
+      from = e;
+    }
+    return true;
+  }
+
+  // Greedy legs from `a` towards `b` (step +1 forward, -1 backward): each reaches the farthest
+  // sample within the tolerance, or the farthest clear one below it; the ends after a, b last.
+  std::vector<std::size_t> reach(std::size_t a, std::size_t b, int step, int& forced) const {
+    std::vector<std::size_t> out;
+    const auto next = [&](std::size_t k) { return step > 0 ? k + 1 : k - 1; };
+    const auto ordered_tol = [&](std::size_t p, std::size_t q) { return step > 0 ? within_tolerance(p, q) : within_tolerance(q, p); };
+    const auto ordered_clear = [&](std::size_t p, std::size_t q) { return step > 0 ? clear(p, q) : clear(q, p); };
+    std::size_t i = a;
+    while (i != b) {
+      std::size_t j = next(i);
+      while (j != b && ordered_tol(i, next(j))) j = next(j);
+      if (!ordered_clear(i, j)) {
+        if (j != next(i)) {
+          std::size_t lo = next(i), hi = j;  // lo is taken as clear, hi is not
+          while ((step > 0 ? hi - lo : lo - hi) > 1) {
+            const std::size_t mid = step > 0 ? lo + (hi - lo) / 2 : hi + (lo - hi) / 2;
+            (ordered_clear(i, mid) ? lo : hi) = mid;
+          }
+          j = lo;
+        }
+        if (j == next(i) && !ordered_clear(i, j)) ++forced;  // the trajectory's own few centimetres
+      }
+      out.push_back(j);
+      i = j;
+    }
+    return out;
+  }
+
+  const Vec3& pos(std::size_t k) const { return s_.states[k].position; }
+
+  bool within_tolerance(std::size_t i, std::size_t j) const {
+    for (std::size_t m = i + 1; m < j; ++m)
+      if (point_segment_distance(pos(m), pos(i), pos(j)) > tolerance_) return false;
+    return true;
+  }
+
+  // The leg may go as low as the trajectory it replaces (the legs of a start below the ground).
+  bool clear(std::size_t i, std::size_t j) const {
+    double low = clearance_.floor_z();
+    for (std::size_t m = i; m <= j; ++m) low = std::min(low, pos(m).z());
+    return clearance_.leg_clear(pos(i), pos(j), low);
+  }
+
+  const Samples& s_;
+  const LegClearance& clearance_;
+  double tolerance_;
+};
+
+// Of each adjacent leg a corner may use: two turns then leave part of the leg between them
+// straight (DJI WPML: a leg must be longer than the two turns' distances together).
+constexpr double kLegShare = 0.49;
+
+double corner_radius(const FollowPath& path, std::size_t k, const LegClearance& clearance, const FollowConfig& c) {
+  const auto& w = path.waypoints;
+  if (k == 0 || k + 1 == w.size()) return 0.0;  // the ends are stops
+  double r = w[k].photo >= 0 ? c.photo_corner_radius_m : c.max_corner_radius_m;
+  r = std::min(r, clearance.point_clearance(w[k].position) - clearance.drone_radius_m());
+  r = std::min(r, kLegShare * (w[k].position - w[k - 1].position).norm());
+  r = std::min(r, kLegShare * (w[k + 1].position - w[k].position).norm());
+  if (w[k].position.z() >= clearance.floor_z()) r = std::min(r, w[k].position.z() - clearance.floor_z());
+  return std::max(r, c.min_corner_radius_m);
+}
+
+}  // namespace
+
+std::vector<double> viewpoint_pass_times(const Trajectory& trajectory, const std::vector<Vec3>& positions,
+                                         double tolerance_m) {
+  const std::size_t knots = trajectory.pieces().size() + 1;
+  const auto knot = [&](std::size_t k) { return trajectory.sample(trajectory.start_of(k)).position; };
+  std::vector<double> out;
+  std::size_t k = 0;
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    while (k < knots && (knot(k) - positions[v]).norm() > tolerance_m) ++k;
+    if (k == knots) {
+      std::ostringstream m;
+      m << "the trajectory does not pass viewpoint " << v << " of the path, at (" << positions[v].x() << ", "
+        << positions[v].y() << ", " << positions[v].z() << ")"
+        << (out.empty() ? "" : ", after the one before it") << "; trajectory_pieces.json and path.csv are not of one plan";
+      throw InputError(m.str());
+    }
+    out.push_back(trajectory.start_of(k));
+    ++k;
+  }
+  return out;
+}
+
+FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Photo>& photos,
+                             const LegClearance& clearance, const FollowConfig& c) {
+  check_inputs(trajectory, photos, c);
+  const Samples s = sample(trajectory, photos, c.sample_dt_s);
+  FollowPath path;
+  path.tolerance_m = c.tolerance_m;
+  path.clearance_checked = clearance.has_cloud();
+  path.samples = static_cast<int>(s.states.size());
+  Reduction reduction(s, clearance, c.tolerance_m);
+  const std::vector<std::size_t> kept = reduction.run(path.forced_legs);
+
+  for (std::size_t n = 0; n < kept.size(); ++n) {
+    const TrajectoryState& st = s.states[kept[n]];
+    FollowWaypoint w;
+    w.t_s = st.t_s;
+    w.position = st.position;
+    w.yaw_rad = st.yaw_rad;
+    w.pitch_rad = st.pitch_rad;
+    w.photo = s.photo[kept[n]];
+    if (w.photo >= 0) {
+      // The camera's pose at the photo, on the trajectory's continuous yaw.
+      const Pose& pose = photos[static_cast<std::size_t>(w.photo)].pose;
+      w.yaw_rad = st.yaw_rad + angle_diff(pose.yaw_rad, st.yaw_rad);
+      w.pitch_rad = pose.pitch_rad;
+    }
+    if (n + 1 < kept.size()) {
+      double fastest = 0.0;
+      for (std::size_t m = kept[n]; m <= kept[n + 1]; ++m) fastest = std::max(fastest, s.states[m].velocity.norm());
+      w.speed_mps = std::max(c.speed_step_mps, std::round(fastest / c.speed_step_mps) * c.speed_step_mps);
+      path.max_deviation_m = std::max(path.max_deviation_m, reduction.deviation(kept[n], kept[n + 1]));
+      path.min_leg_clearance_m = std::min(path.min_leg_clearance_m,
+                                          clearance.segment_clearance(st.position, s.states[kept[n + 1]].position));
+    }
+    path.waypoints.push_back(w);
+  }
+  for (std::size_t k = 0; k < path.waypoints.size(); ++k)
+    path.waypoints[k].corner_radius_m = corner_radius(path, k, clearance, c);
+  return path;
+}
+
+}  // namespace fcplan::mission
