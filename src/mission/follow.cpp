@@ -204,15 +204,23 @@ class Reduction {
 // straight (DJI WPML: a leg must be longer than the two turns' distances together).
 constexpr double kLegShare = 0.49;
 
-double corner_radius(const FollowPath& path, std::size_t k, const LegClearance& clearance, const FollowConfig& c) {
-  const auto& w = path.waypoints;
-  if (k == 0 || k + 1 == w.size()) return 0.0;  // the ends are stops
-  double r = w[k].photo >= 0 ? c.photo_corner_radius_m : c.max_corner_radius_m;
-  r = std::min(r, clearance.point_clearance(w[k].position) - clearance.drone_radius_m());
-  r = std::min(r, kLegShare * (w[k].position - w[k - 1].position).norm());
-  r = std::min(r, kLegShare * (w[k + 1].position - w[k].position).norm());
-  if (w[k].position.z() >= clearance.floor_z()) r = std::min(r, w[k].position.z() - clearance.floor_z());
+// The radius of the ball around waypoint k that keeps the drone radius from the cloud and the
+// floor, at most the configured one.
+double ball_radius(const FollowWaypoint& w, const LegClearance& clearance, const FollowConfig& c) {
+  double r = w.photo >= 0 ? c.photo_corner_radius_m : c.max_corner_radius_m;
+  r = std::min(r, clearance.point_clearance(w.position) - clearance.drone_radius_m());
+  if (w.position.z() >= clearance.floor_z()) r = std::min(r, w.position.z() - clearance.floor_z());
   return std::max(r, c.min_corner_radius_m);
+}
+
+void set_corner_radii(FollowPath& path, const LegClearance& clearance, const FollowConfig& c) {
+  auto& w = path.waypoints;
+  for (std::size_t k = 1; k + 1 < w.size(); ++k) {  // the ends are stops: 0
+    w[k].ball_radius_m = ball_radius(w[k], clearance, c);
+    double r = std::min(w[k].ball_radius_m, kLegShare * (w[k].position - w[k - 1].position).norm());
+    r = std::min(r, kLegShare * (w[k + 1].position - w[k].position).norm());
+    w[k].corner_radius_m = std::max(r, c.min_corner_radius_m);
+  }
 }
 
 }  // namespace
@@ -273,8 +281,7 @@ FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Pho
     }
     path.waypoints.push_back(w);
   }
-  for (std::size_t k = 0; k < path.waypoints.size(); ++k)
-    path.waypoints[k].corner_radius_m = corner_radius(path, k, clearance, c);
+  set_corner_radii(path, clearance, c);
   return path;
 }
 

@@ -103,4 +103,41 @@ FlightEstimate estimate_flight(const std::vector<ModelWaypoint>& w, double climb
   return e;
 }
 
+SharedRadius choose_shared_radius(const std::vector<ModelWaypoint>& waypoints, const std::vector<double>& ball,
+                                  double hold_s, double climb_m, double descent_m, const VehicleLimits& limits) {
+  constexpr double kStep = 0.05, kLegShare = 0.49;
+  const std::size_t n = waypoints.size();
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (std::size_t k = 1; k + 1 < n && k < ball.size(); ++k) {
+    lo = std::min(lo, ball[k]);
+    hi = std::max(hi, ball[k]);
+  }
+  SharedRadius best;
+  best.stop.assign(n, false);
+  if (!(hi > 0.0)) {
+    best.estimate = estimate_flight(waypoints, climb_m, descent_m, limits);
+    return best;
+  }
+  best.estimate.legs_s = std::numeric_limits<double>::infinity();
+  const int steps = static_cast<int>(std::ceil((hi - lo) / kStep - 1e-9));
+  for (int step = 0; step <= steps; ++step) {
+    const double r = std::min(lo + step * kStep, hi);
+    std::vector<ModelWaypoint> w = waypoints;
+    std::vector<bool> stop(n, false);
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+      const double legs = kLegShare * std::min((w[k].position - w[k - 1].position).norm(),
+                                               (w[k + 1].position - w[k].position).norm());
+      stop[k] = k < ball.size() && ball[k] + 1e-9 < r;
+      w[k].corner_radius_m = std::min(r, legs);
+      if (stop[k]) {
+        w[k].stop = true;
+        w[k].hold_s = std::max(w[k].hold_s, hold_s);
+      }
+    }
+    const FlightEstimate e = estimate_flight(w, climb_m, descent_m, limits);
+    if (e.total_s() < best.estimate.total_s() - 1e-9) best = {r, stop, e};
+  }
+  return best;
+}
+
 }  // namespace fcplan::mission

@@ -1,6 +1,7 @@
 // The vehicle model against answers worked out by hand (mission/vehicle_model.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -102,6 +103,40 @@ TEST(VehicleModel, ShortLegsBetweenFastCornersCannotReachTheirSpeed) {
   for (int k = 0; k <= 6; ++k) w.push_back(at(k, 0, 2.0, 0.4));
   const auto e = mission::estimate_flight(w, 0, 0, l);
   EXPECT_NEAR(e.legs_s, 6.0 / 2 + 2, 1e-6);  // the same as one 6 m leg
+}
+
+}  // namespace
+}  // namespace fcplan
+
+namespace fcplan {
+namespace {
+
+TEST(VehicleModel, OneSharedRadiusStopsWhereItsBallIsNotClear) {
+  // A zigzag of right-angle corners 20 m apart, each clear for 2 m but one clear for 0.2 m only.
+  // Cutting every corner by 0.2 m (1 m/s... sqrt(0.2) m/s) costs more than stopping at that one
+  // corner (a 1 s hold) and cutting the others by 2 m.
+  const auto l = trapezoid();
+  std::vector<ModelWaypoint> w;
+  std::vector<double> ball;
+  for (int k = 0; k <= 8; ++k) {
+    w.push_back(at(20.0 * ((k + 1) / 2), 20.0 * (k / 2), 2.0, 0.0));
+    ball.push_back(k == 0 || k == 8 ? 0.0 : k == 4 ? 0.2 : 2.0);
+  }
+  const auto shared = mission::choose_shared_radius(w, ball, 1.0, 0.0, 0.0, l);
+  EXPECT_NEAR(shared.radius_m, 2.0, 1e-9);
+  for (int k = 0; k <= 8; ++k) EXPECT_EQ(shared.stop[k], k == 4) << k;
+  // Its estimate is that of the mission so configured.
+  auto configured = w;
+  for (int k = 1; k < 8; ++k) configured[k].corner_radius_m = 2.0;
+  configured[4].stop = true;
+  configured[4].hold_s = 1.0;
+  EXPECT_NEAR(shared.estimate.total_s(), mission::estimate_flight(configured, 0, 0, l).total_s(), 1e-9);
+  EXPECT_NEAR(shared.estimate.holds_s, 1.0, 1e-12);
+  // With every ball clear, no stop.
+  ball[4] = 2.0;
+  const auto clear = mission::choose_shared_radius(w, ball, 1.0, 0.0, 0.0, l);
+  EXPECT_NEAR(clear.radius_m, 2.0, 1e-9);
+  EXPECT_EQ(std::count(clear.stop.begin(), clear.stop.end(), true), 0);
 }
 
 }  // namespace

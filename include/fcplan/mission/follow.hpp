@@ -54,6 +54,8 @@ struct FollowWaypoint {
   double speed_mps = 0.0;        // cruise speed of the leg from here to the next waypoint: the
                                  // trajectory's fastest there, rounded to speed_step_mps (0 at the end)
   double corner_radius_m = 0.0;  // how far ahead the controller may start turning (0 at the ends)
+  double ball_radius_m = 0.0;    // the clear ball's radius alone, before the legs' share (for a
+                                 // controller with one radius for all, which fits it to short legs itself)
   int photo = -1;                // index into the photos, -1 when no photo is taken here
 };
 

@@ -71,4 +71,17 @@ struct FlightEstimate {
 FlightEstimate estimate_flight(const std::vector<ModelWaypoint>& waypoints, double climb_m, double descent_m,
                                const VehicleLimits& limits);
 
+// One acceptance radius for a whole mission, for a controller that has only one (ArduPilot
+// Copter's WPNAV_RADIUS): a waypoint may cut its corner by it only where the ball of that radius is
+// clear (`ball_radius_m`, per waypoint); the others must stop there (`hold_s`). Of the radii
+// between the smallest and the largest ball, in 5 cm steps, the one whose flight is estimated
+// shortest; corners are cut by it, or by 49 % of the shorter adjacent leg where that is less.
+struct SharedRadius {
+  double radius_m = 0.0;
+  std::vector<bool> stop;   // per waypoint: its ball is smaller than the radius
+  FlightEstimate estimate;
+};
+SharedRadius choose_shared_radius(const std::vector<ModelWaypoint>& waypoints, const std::vector<double>& ball_radius_m,
+                                  double hold_s, double climb_m, double descent_m, const VehicleLimits& limits);
+
 }  // namespace fcplan::mission
