@@ -1,8 +1,10 @@
 // `fcplan export DIR`: mission files that flight software loads, from a plan folder.
-//   qgc  -> mission.plan (QGroundControl: PX4 or ArduPilot)
+//   qgc  -> mission.plan (QGroundControl: PX4 or ArduPilot; mission-partN.plan when split)
 //   wpml -> mission.kmz  (DJI Pilot 2 / FlightHub 2)
 //   kml  -> mission.kml  (a quick look in any map viewer)
-// Limit checks are printed as warnings and written to mission_check.json beside the files.
+// and setpoints.csv (the trajectory for offboard flight). `--follow trajectory` (the default)
+// flies the optimised trajectory without stopping; `--follow path` the stop-and-go path. Limit
+// checks and the flight-time estimate are printed and written to mission_check.json.
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
@@ -16,11 +18,14 @@
 
 #include "app.hpp"
 #include "commands.hpp"
+#include "export_clearance.hpp"
 #include "fcplan/core/angles.hpp"
 #include "fcplan/core/config.hpp"
 #include "fcplan/core/error.hpp"
+#include "fcplan/io/mission/checks.hpp"
 #include "fcplan/io/mission/kml.hpp"
 #include "fcplan/io/mission/qgc_plan.hpp"
+#include "fcplan/io/mission/setpoints.hpp"
 #include "fcplan/io/mission/wpml.hpp"
 #include "fcplan/io/output_dir.hpp"
 
@@ -29,11 +34,11 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ExportFlags {
-  std::string dir, origin, utm, offset, home, gimbal_range = "-90,30", autopilot = "px4", out;
+  std::string dir, origin, utm, offset, home, gimbal_range, autopilot = "px4", out, follow, cloud;
   std::vector<std::string> formats;
-  double heading_deg = 90.0, takeoff_height_m = 2.5, hold_s = 1.0;
+  double heading_deg = 90.0, takeoff_height_m = 2.5, hold_s = 1.0, follow_tolerance_m = 0.2, photo_radius_m = 1.0;
   std::optional<double> speed_mps;  // not given: the plan's limits.v_max_mps
-  bool force = false;
+  bool force = false, no_setpoints = false;
   double acceptance_radius_m = 2.0, max_height_m = 120.0, max_leg_m = 1000.0;
   int max_items = 0;
   std::string kml_altitude = "relative", dji_drone = "67,0";
@@ -104,6 +109,8 @@ io::Georeference georeference(const ExportFlags& f, const io::PlanFolder& plan) 
 io::MissionOptions mission_options(const ExportFlags& f, const io::PlanFolder& plan) {
   io::MissionOptions o;
   if (!f.home.empty()) o.home_m = vec3(f.home, "--home");
+  o.has_ground = plan.has_ground.value_or(false);
+  o.ground_z_m = plan.ground_z_m.value_or(0.0);
   if (f.speed_mps) {
     const double speed = *f.speed_mps;
     if (!(speed > 0.0) || !std::isfinite(speed))
@@ -120,10 +127,48 @@ io::MissionOptions mission_options(const ExportFlags& f, const io::PlanFolder& p
   }
   o.takeoff_height_m = f.takeoff_height_m;
   o.photo_hold_s = f.hold_s;
-  const auto g = numbers(f.gimbal_range, 2, "--gimbal-pitch-range", "MIN,MAX in degrees, e.g. -90,30");
-  o.gimbal_pitch_min_deg = g[0];
-  o.gimbal_pitch_max_deg = g[1];
+  // The gimbal: by default the range the plan was planned for, so that nothing is clamped.
+  if (!f.gimbal_range.empty()) {
+    const auto g = numbers(f.gimbal_range, 2, "--gimbal-pitch-range", "MIN,MAX in degrees, e.g. -90,30");
+    o.gimbal_pitch_min_deg = g[0];
+    o.gimbal_pitch_max_deg = g[1];
+  } else {
+    const CameraConfig camera;
+    o.gimbal_pitch_min_deg = plan.camera_pitch_min_deg.value_or(camera.pitch_min_deg);
+    o.gimbal_pitch_max_deg = plan.camera_pitch_max_deg.value_or(camera.pitch_max_deg);
+    if (!plan.camera_pitch_min_deg || !plan.camera_pitch_max_deg)
+      spdlog::info("gimbal: report.json names no camera pitch range; taking {}..{} deg (set --gimbal-pitch-range)",
+                   o.gimbal_pitch_min_deg, o.gimbal_pitch_max_deg);
+  }
   return o;
+}
+
+mission::VehicleLimits vehicle_limits(const io::PlanFolder& plan, const io::MissionOptions& o) {
+  const LimitsConfig d;
+  mission::VehicleLimits l;
+  l.v_max_mps = o.speed_mps;
+  l.a_max_mps2 = plan.a_max_mps2.value_or(d.a_max_mps2);
+  l.j_max_mps3 = plan.j_max_mps3.value_or(d.j_max_mps3);
+  l.yaw_rate_max_radps = plan.yaw_rate_max_radps.value_or(d.yaw_rate_max_radps);
+  l.pitch_rate_max_radps = plan.pitch_rate_max_radps.value_or(d.pitch_rate_max_radps);
+  l.vertical_speed_mps = o.speed_mps;
+  return l;
+}
+
+// A gimbal narrower than the photos need is refused, as a rejected plan is, unless --force.
+void check_gimbal(const ExportFlags& f, const io::Mission& mission) {
+  if (f.gimbal_range.empty()) return;
+  const auto beyond = io::photos_beyond_gimbal(mission, mission.gimbal_pitch_min_deg, mission.gimbal_pitch_max_deg);
+  if (beyond.empty()) return;
+  std::string listed;
+  for (std::size_t k = 0; k < beyond.size() && k < 8; ++k) listed += (k ? ", " : "") + beyond[k];
+  if (beyond.size() > 8) listed += ", ...";
+  const std::string what = "--gimbal-pitch-range " + f.gimbal_range + " cannot take " + std::to_string(beyond.size()) +
+                           " of the " + std::to_string(mission.photos.size()) + " photos as planned: " + listed;
+  if (!f.force)
+    throw InputError(what + ". Re-plan with camera.pitch_min_deg/pitch_max_deg set to the gimbal's range, or give "
+                     "--force to export them clamped");
+  spdlog::warn("--force: {}; exported clamped", what);
 }
 
 // Prints a check's warnings, each text once per run (--format all checks the same waypoints
@@ -159,36 +204,75 @@ std::vector<std::string> formats_of(const std::vector<std::string>& given) {
   return out;
 }
 
-// Writes one format to `out`; returns its item count (mission items, or waypoints).
-int write_format(const std::string& format, const fs::path& out, const io::Mission& mission,
-                 const io::PlanFolder& plan, const ExportFlags& f, io::Autopilot autopilot) {
+// mission.plan, or mission-part1.plan, mission-part2.plan, ... for a split mission.
+fs::path part_path(const fs::path& file, std::size_t part, std::size_t parts) {
+  if (parts == 1) return file;
+  return file.parent_path() / (file.stem().string() + "-part" + std::to_string(part + 1) + file.extension().string());
+}
+
+// Parts of an earlier export of this file that this one does not write again.
+void remove_stale_parts(const fs::path& file, std::size_t parts) {
+  std::error_code ec;
+  if (parts > 1) fs::remove(file, ec);
+  for (std::size_t k = parts == 1 ? 0 : parts; k < 1000; ++k) {
+    if (!fs::remove(part_path(file, k, 2), ec)) break;
+  }
+}
+
+struct Written {
+  int items = 0;                // mission items (QGC) or waypoints
+  std::vector<int> part_items;  // per file when split
+  std::string files;
+};
+
+Written write_format(const std::string& format, const fs::path& out, const io::Mission& mission,
+                     const io::PlanFolder& plan, const ExportFlags& f, const io::MissionLimits& limits, int max_items) {
+  const io::Autopilot autopilot = limits.autopilot;
+  Written w;
+  w.files = out.string();
   if (format == "qgc") {
     io::QgcOptions q;
     q.autopilot = autopilot;
     q.acceptance_radius_m = f.acceptance_radius_m;
     q.yaw_rate_dps = rad2deg(plan.yaw_rate_max_radps.value_or(LimitsConfig{}.yaw_rate_max_radps));
-    const auto json = io::qgc_plan(mission, q);
-    io::write_qgc_plan(out, json);
-    return static_cast<int>(json["mission"]["items"].size());
+    q.max_items = max_items;
+    if (autopilot == io::Autopilot::ardupilot && mission.mode == io::FlightMode::trajectory) {
+      q.stop_at = io::ardupilot_radius(mission, limits.vehicle).stop;
+      q.stop_hold_s = io::kArduPilotStopHoldS;
+    }
+    const auto plans = io::qgc_plans(mission, q);
+    remove_stale_parts(out, plans.size());
+    w.files.clear();
+    for (std::size_t k = 0; k < plans.size(); ++k) {
+      const fs::path file = part_path(out, k, plans.size());
+      io::write_qgc_plan(file, plans[k]);
+      const int n = static_cast<int>(plans[k]["mission"]["items"].size());
+      w.items += n;
+      if (plans.size() > 1) w.part_items.push_back(n);
+      w.files += (k ? ", " : "") + file.string();
+    }
+    return w;
   }
   if (format == "wpml") {
-    io::WpmlOptions w;
+    io::WpmlOptions o;
     const auto d = numbers(f.dji_drone, 2, "--dji-drone", "TYPE,SUBTYPE (wpml:droneEnumValue, droneSubEnumValue)");
-    w.drone_enum = static_cast<int>(d[0]);
-    w.drone_sub_enum = static_cast<int>(d[1]);
-    w.payload_enum = f.dji_payload;
-    const auto files = io::wpml_files(mission, w);
+    o.drone_enum = static_cast<int>(d[0]);
+    o.drone_sub_enum = static_cast<int>(d[1]);
+    o.payload_enum = f.dji_payload;
+    const auto files = io::wpml_files(mission, o);
     io::write_kmz(out, files);
-    return files.waypoints;
+    w.items = files.waypoints;
+    return w;
   }
   io::KmlOptions k;
   k.absolute = f.kml_altitude == "absolute";
   io::write_kml(out, io::kml_document(mission, k));
-  return static_cast<int>(mission.waypoints.size());
+  w.items = static_cast<int>(mission.waypoints.size());
+  return w;
 }
 
 // The summary of this export, keeping the other formats' checks of an earlier export of the same
-// mission (same georeference and home), so that exporting one format at a time leaves every
+// mission (same georeference, home and mode), so that exporting one format at a time leaves every
 // format's checks on record.
 std::string merged_summary(const fs::path& summary, const std::string& fresh, const std::vector<std::string>& formats) {
   std::error_code ec;
@@ -196,9 +280,10 @@ std::string merged_summary(const fs::path& summary, const std::string& fresh, co
   std::ifstream in(summary, std::ios::binary);
   const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
   nlohmann::json now = nlohmann::json::parse(fresh);
-  if (!old.is_object() || !old.contains("exports") || !old["exports"].is_array() ||
-      old.value("georeference", nlohmann::json()) != now["georeference"] || old.value("home", nlohmann::json()) != now["home"])
+  if (!old.is_object() || !old.contains("exports") || !old["exports"].is_array())
     return fresh;
+  for (const char* key : {"georeference", "home", "mode", "photos_from"})
+    if (old.value(key, nlohmann::json()) != now[key]) return fresh;
   nlohmann::json exports = nlohmann::json::array();
   for (const char* format : {"qgc", "wpml", "kml"}) {
     const bool mine = std::find(formats.begin(), formats.end(), format) != formats.end();
@@ -209,11 +294,49 @@ std::string merged_summary(const fs::path& summary, const std::string& fresh, co
   return now.dump(2) + "\n";
 }
 
+// --follow: as given; by default the trajectory when the plan folder has one, else the path.
+io::FlightMode flight_mode(const ExportFlags& f, const io::PlanFolder& plan) {
+  if (!f.follow.empty()) return io::parse_flight_mode(f.follow);
+  if (plan.trajectory) return io::FlightMode::trajectory;
+  spdlog::warn("the plan folder has no trajectory_pieces.json: exporting the stop-and-go path (--follow path); "
+               "re-plan with `fcplan plan` to fly the optimised trajectory");
+  return io::FlightMode::path;
+}
+
+io::Mission build(const ExportFlags& f, const io::PlanFolder& plan, const io::Georeference& georef,
+                  const io::MissionOptions& options) {
+  if (flight_mode(f, plan) == io::FlightMode::path) return io::build_mission(plan, georef, options);
+  std::string photos_from;
+  const std::vector<mission::Photo> photos = io::follow_photos(plan, photos_from);
+  const std::unique_ptr<Clearance> clearance = plan_clearance(f.dir, f.cloud, plan);
+  mission::FollowConfig config;
+  config.tolerance_m = f.follow_tolerance_m;
+  config.max_corner_radius_m = f.acceptance_radius_m;
+  config.photo_corner_radius_m = std::min(f.photo_radius_m, f.acceptance_radius_m);
+  config.min_corner_radius_m = std::min(config.min_corner_radius_m, config.photo_corner_radius_m);
+  Trajectory trajectory = *plan.trajectory;
+  trajectory.set_pitch_range(std::max(trajectory.pitch_min_rad(), deg2rad(options.gimbal_pitch_min_deg)),
+                             std::min(trajectory.pitch_max_rad(), deg2rad(options.gimbal_pitch_max_deg)));
+  const mission::FollowPath path = mission::follow_trajectory(trajectory, photos, clearance->legs(), config);
+  spdlog::info("following the trajectory: {} waypoints within {:.2f} m of it (tolerance {} m), legs at least {:.2f} m "
+               "from the cloud; {} photos at {}",
+               path.waypoints.size(), path.max_deviation_m, f.follow_tolerance_m, path.min_leg_clearance_m,
+               photos.size(), photos_from == "photos.csv" ? "the rows of photos.csv" : "the viewpoints");
+  if (path.forced_legs > 0)
+    spdlog::warn("leg_clearance: {} stretches of a few centimetres fail the leg test where the trajectory itself runs; "
+                 "kept as the trajectory flies them", path.forced_legs);
+  return io::build_follow_mission(plan, path, photos, photos_from, georef, options);
+}
+
 int run_export(const ExportFlags& f) {
   const auto formats = formats_of(f.formats);
   if (formats.empty()) throw InputError("--format: give qgc, wpml, kml or all");
   if (!f.out.empty() && formats.size() != 1) throw InputError("--out names one file; export one --format at a time with it");
   const io::Autopilot autopilot = io::parse_autopilot(f.autopilot);
+  if (!f.follow.empty()) io::parse_flight_mode(f.follow);
+  if (!(f.follow_tolerance_m > 0.0)) throw InputError("--follow-tolerance must be > 0 m");
+  if (!(f.acceptance_radius_m > 0.0)) throw InputError("--acceptance-radius must be > 0 m");
+  if (!(f.photo_radius_m > 0.0)) throw InputError("--photo-radius must be > 0 m");
   if (f.kml_altitude != "relative" && f.kml_altitude != "absolute")
     throw InputError("--kml-altitude \"" + f.kml_altitude + "\": expected relative or absolute");
 
@@ -228,13 +351,18 @@ int run_export(const ExportFlags& f) {
     spdlog::warn("--force: exporting a rejected plan: {}", listed);
   }
   const io::Georeference georef = georeference(f, plan);
-  const io::Mission mission = io::build_mission(plan, georef, mission_options(f, plan));
-  spdlog::info("{} waypoints, {} viewpoints; {}", mission.waypoints.size(), plan.viewpoints.size(), mission.georeference);
+  const io::MissionOptions options = mission_options(f, plan);
+  const io::Mission mission = build(f, plan, georef, options);
+  check_gimbal(f, mission);
+  spdlog::info("{} waypoints, {} photos; home is {} ({:.2f} m below the start); {}", mission.waypoints.size(),
+               mission.photos.size(), mission.home_from, mission.start_m.z() - mission.home_m.z(), mission.georeference);
 
   io::MissionLimits limits;
   limits.acceptance_radius_m = f.acceptance_radius_m;
   limits.max_height_m = f.max_height_m;
   limits.max_leg_m = f.max_leg_m;
+  limits.autopilot = autopilot;
+  limits.vehicle = vehicle_limits(plan, options);
   std::vector<io::MissionCheck> checks;
   std::set<std::string> printed;
   fs::path summary_dir = f.dir;
@@ -242,18 +370,30 @@ int run_export(const ExportFlags& f) {
     const fs::path out = !f.out.empty() ? fs::path(f.out)
                          : fs::path(f.dir) / (format == "qgc" ? "mission.plan" : format == "wpml" ? "mission.kmz" : "mission.kml");
     if (!f.out.empty()) summary_dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-    const int items = write_format(format, out, mission, plan, f, autopilot);
     const int max_items = f.max_items > 0 ? f.max_items : io::default_max_items(format, autopilot);
-    checks.push_back(io::check_mission(mission, limits, format, items, max_items));
-    report(checks.back(), printed);
-    spdlog::info("wrote {} ({} {}, {} photos, {:.1f} m, heights {:.1f}..{:.1f} m above home, {} warnings)",
-                 out.string(), items, format == "qgc" ? "mission items" : "waypoints", checks.back().photos,
-                 checks.back().length_m, checks.back().min_height_m, checks.back().max_height_m,
-                 checks.back().warnings.size());
+    const Written w = write_format(format, out, mission, plan, f, limits, max_items);
+    checks.push_back(io::check_mission(mission, limits, format, w.items, max_items, w.part_items));
+    const io::MissionCheck& c = checks.back();
+    report(c, printed);
+    spdlog::info("wrote {} ({} {}, {} photos, {:.1f} m, heights {:.1f}..{:.1f} m above home, {} warnings)", w.files,
+                 w.items, format == "qgc" ? "mission items" : "waypoints", c.photos, c.length_m, c.min_height_m,
+                 c.max_height_m, c.warnings.size());
+    spdlog::info("  estimated flight {:.0f} s ({:.0f} s without takeoff and landing; the trajectory takes {})",
+                 c.estimate.total_s(), c.estimate.without_takeoff_landing_s(),
+                 mission.trajectory_time_s ? fmt::format("{:.0f} s", *mission.trajectory_time_s) : "?");
+    for (const auto& s : c.controller_settings) spdlog::info("  set {}", s);
+  }
+  if (plan.trajectory && !f.no_setpoints) {
+    Trajectory trajectory = *plan.trajectory;
+    trajectory.set_pitch_range(std::max(trajectory.pitch_min_rad(), deg2rad(options.gimbal_pitch_min_deg)),
+                               std::min(trajectory.pitch_max_rad(), deg2rad(options.gimbal_pitch_max_deg)));
+    const fs::path setpoints = summary_dir / "setpoints.csv";
+    const int rows = io::write_setpoints_csv(setpoints, trajectory, georef, mission.home);
+    spdlog::info("wrote {} ({} setpoints at 20 Hz, plan frame and NED at home, for offboard flight)", setpoints.string(), rows);
   }
   const fs::path summary = summary_dir / "mission_check.json";
   io::write_text_file(summary, merged_summary(summary, io::check_to_json(checks, mission), formats));
-  spdlog::info("limit checks in {}", summary.string());
+  spdlog::info("limit checks and estimates in {}", summary.string());
   if (!mission.ends_at_home)
     spdlog::error("the exported mission does NOT return home and does not land (see the warning above)");
   return 0;
@@ -264,7 +404,7 @@ int run_export(const ExportFlags& f) {
 void register_export(CLI::App& app) {
   auto* cmd = app.add_subcommand("export", "Write mission files for QGroundControl, DJI Pilot 2 or a map viewer");
   auto f = std::make_shared<ExportFlags>();
-  cmd->add_option("dir", f->dir, "Plan folder (viewpoints.csv, path.csv, report.json) from `fcplan plan`")->required();
+  cmd->add_option("dir", f->dir, "Plan folder (viewpoints.csv, path.csv, report.json, trajectory_pieces.json) from `fcplan plan`")->required();
   cmd->add_option("--origin", f->origin, "Geodetic position of the local origin: LAT,LON,ALT (deg, deg, ellipsoidal m)");
   cmd->add_option("--heading", f->heading_deg, "Heading of local +x, degrees clockwise from north (90 = ENU)")->capture_default_str();
   cmd->add_option("--utm", f->utm, "The cloud was in UTM coordinates of this zone (e.g. 48N); instead of --origin");
@@ -273,16 +413,22 @@ void register_export(CLI::App& app) {
       ->required()
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd->add_option("--follow", f->follow, "trajectory: fly the optimised trajectory without stopping (the default when the plan has "
+                  "trajectory_pieces.json); path: stop and go at each viewpoint");
+  cmd->add_option("--follow-tolerance", f->follow_tolerance_m, "Follow mode: the waypoints' legs stay this close to the trajectory, m")->capture_default_str();
+  cmd->add_option("--photo-radius", f->photo_radius_m, "Follow mode: acceptance radius at a photo, m (the photo is taken at most this far ahead of its point)")->capture_default_str();
+  cmd->add_option("--cloud", f->cloud, "Follow mode: the plan's cloud, for the legs' clearance (default: report.json's input.cloud)");
   cmd->add_option("--autopilot", f->autopilot, "QGC plan flavour: px4 or ardupilot")->capture_default_str();
-  cmd->add_option("--home", f->home, "Takeoff and landing point x,y,z in the plan frame (default: the start, path row 0)");
-  cmd->add_option("--gimbal-pitch-range", f->gimbal_range, "The gimbal's pitch range MIN,MAX in degrees")->capture_default_str();
+  cmd->add_option("--home", f->home, "Takeoff and landing point x,y,z in the plan frame (default: the ground below the start, else the start)");
+  cmd->add_option("--gimbal-pitch-range", f->gimbal_range, "The gimbal's pitch range MIN,MAX in degrees (default: the plan's camera.pitch_min_deg,pitch_max_deg)");
   cmd->add_option("--out", f->out, "Output file (one format only; default DIR/mission.plan|kmz|kml)");
-  cmd->add_option("--speed", f->speed_mps, "Cruise speed m/s (default: limits.v_max_mps from report.json)");
-  cmd->add_flag("--force", f->force, "Export a rejected plan (one whose report.json lists violations) anyway");
-  cmd->add_option("--takeoff-height", f->takeoff_height_m, "Vertical climb above home before the first leg, m")->capture_default_str();
-  cmd->add_option("--hold", f->hold_s, "Hover at each viewpoint before the photo, s")->capture_default_str();
-  cmd->add_option("--max-items", f->max_items, "Mission items the controller accepts (default: PX4 500, ArduPilot 700)");
-  cmd->add_option("--acceptance-radius", f->acceptance_radius_m, "Waypoint acceptance radius of the controller, m")->capture_default_str();
+  cmd->add_option("--speed", f->speed_mps, "Path mode: cruise speed m/s (default: limits.v_max_mps from report.json)");
+  cmd->add_flag("--no-setpoints", f->no_setpoints, "Do not write setpoints.csv (the trajectory at 20 Hz for offboard flight)");
+  cmd->add_flag("--force", f->force, "Export a rejected plan, or photos clamped to a narrower gimbal, anyway");
+  cmd->add_option("--takeoff-height", f->takeoff_height_m, "Vertical climb above home when the start is at home, m")->capture_default_str();
+  cmd->add_option("--hold", f->hold_s, "Path mode: hover at each viewpoint before the photo, s")->capture_default_str();
+  cmd->add_option("--max-items", f->max_items, "Mission items the controller accepts (default: PX4 500, ArduPilot 700); a longer mission is split");
+  cmd->add_option("--acceptance-radius", f->acceptance_radius_m, "Waypoint acceptance radius, m (follow mode: the largest one handed out)")->capture_default_str();
   cmd->add_option("--max-height", f->max_height_m, "Height ceiling above the takeoff point, m (warning)")->capture_default_str();
   cmd->add_option("--max-leg", f->max_leg_m, "Longest believable leg between waypoints, m (warning)")->capture_default_str();
   cmd->add_option("--kml-altitude", f->kml_altitude, "KML heights: relative (to ground at home) or absolute (ellipsoidal)")->capture_default_str();

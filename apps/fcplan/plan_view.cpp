@@ -56,24 +56,6 @@ std::string string_at(const json& j, const char* a, const char* b) {
   return "";
 }
 
-// The cloud the plan was made for: --cloud, else the report's input.cloud, looked up as given, then
-// beside the plan folder (a relative path was relative to where `fcplan plan` ran).
-fs::path find_cloud(const fs::path& dir, std::string cloud, const json& report) {
-  const bool from_report = cloud.empty();
-  if (from_report) cloud = string_at(report, "input", "cloud");
-  if (cloud.empty())
-    throw InputError(dir.string() + ": report.json names no input.cloud; give the plan's cloud with --cloud FILE");
-  const fs::path p(cloud);
-  if (p.is_relative() && !fs::exists(p)) {
-    for (const fs::path& base : {dir, dir.parent_path()})
-      if (fs::exists(base / p)) return base / p;
-  }
-  if (from_report && !fs::exists(p))
-    throw InputError(p.string() + ": the plan's cloud (report.json input.cloud) is not there any more; give it with "
-                     "--cloud FILE");
-  return p;
-}
-
 // Each cloud point's subspace: the decomposition's own list when it is of this cloud, else the
 // branch of the nearest skeleton vertex (for an evaluation cloud that is not the input cloud).
 std::vector<int> subspaces_for(const std::vector<Vec3>& points, const io::DecompositionFile& dec,
@@ -97,6 +79,22 @@ std::vector<int> subspaces_for(const std::vector<Vec3>& points, const io::Decomp
 }
 
 }  // namespace
+
+fs::path find_cloud(const fs::path& dir, std::string cloud, const json& report) {
+  const bool from_report = cloud.empty();
+  if (from_report) cloud = string_at(report, "input", "cloud");
+  if (cloud.empty())
+    throw InputError(dir.string() + ": report.json names no input.cloud; give the plan's cloud with --cloud FILE");
+  const fs::path p(cloud);
+  if (p.is_relative() && !fs::exists(p)) {
+    for (const fs::path& base : {dir, dir.parent_path()})
+      if (fs::exists(base / p)) return base / p;
+  }
+  if (from_report && !fs::exists(p))
+    throw InputError(p.string() + ": the plan's cloud (report.json input.cloud) is not there any more; give it with "
+                     "--cloud FILE");
+  return p;
+}
 
 PlanFolderView read_plan_folder(const fs::path& dir, std::string cloud_path, const PlannerConfig& config) {
   PlanFolderView out;

@@ -18,6 +18,11 @@ void add_visibility(io::ViewData& data, const PlannerConfig& config);
 // The report's key figures for the side panel: counts, timings_ms and metrics of report.json.
 nlohmann::json report_figures(const nlohmann::json& report);
 
+// The cloud the plan in `dir` was made for: `cloud` (a --cloud flag) when given, else the report's
+// input.cloud, looked up as given, then beside the plan folder (a relative path was relative to
+// where `fcplan plan` ran). Throws InputError saying to give --cloud when neither is there.
+std::filesystem::path find_cloud(const std::filesystem::path& dir, std::string cloud, const nlohmann::json& report);
+
 struct PlanFolderView {
   io::ViewData data;
   std::vector<std::string> notes;  // what was missing or assumed, for the log

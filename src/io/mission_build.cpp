@@ -1,12 +1,17 @@
-// Building the mission from a plan folder: georeferenced waypoints in flight order, home, return.
+// Building the mission from a plan folder: home, the takeoff, georeferenced waypoints in flight
+// order, the return. The path mode's stop-and-go mission is built here; the follow mode's in
+// mission_follow.cpp, on the same home and waypoint conventions (mission_home.hpp).
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include "fcplan/core/angles.hpp"
 #include "fcplan/core/error.hpp"
 #include "fcplan/io/mission/mission.hpp"
+#include "fcplan/io/trajectory_files.hpp"
+#include "mission_home.hpp"
 
 namespace fcplan::io {
 namespace {
@@ -30,12 +35,29 @@ std::optional<double> as_number(const json& v) {
 
 // A config value "section.key" from the report's "parameters" (the flat map of config_values(),
 // or nested sections) or "config".
-std::optional<double> report_param(const json& r, const std::string& section, const std::string& key) {
+const json* report_value(const json& r, const std::string& section, const std::string& key) {
   for (const char* top : {"parameters", "config"}) {
     if (!r.contains(top) || !r[top].is_object()) continue;
     const json& p = r[top];
-    if (p.contains(section + "." + key)) return as_number(p[section + "." + key]);
-    if (p.contains(section) && p[section].is_object() && p[section].contains(key)) return as_number(p[section][key]);
+    if (p.contains(section + "." + key)) return &p[section + "." + key];
+    if (p.contains(section) && p[section].is_object() && p[section].contains(key)) return &p[section][key];
+  }
+  return nullptr;
+}
+
+std::optional<double> report_param(const json& r, const std::string& section, const std::string& key) {
+  const json* v = report_value(r, section, key);
+  return v ? as_number(*v) : std::nullopt;
+}
+
+std::optional<bool> report_flag(const json& r, const std::string& section, const std::string& key) {
+  const json* v = report_value(r, section, key);
+  if (!v) return std::nullopt;
+  if (v->is_boolean()) return v->get<bool>();
+  if (v->is_string()) {
+    const std::string s = v->get<std::string>();
+    if (s == "true") return true;
+    if (s == "false") return false;
   }
   return std::nullopt;
 }
@@ -58,6 +80,52 @@ std::optional<Vec3> report_offset(const json& r) {
   return std::nullopt;
 }
 
+std::string report_text(const json& r, const char* a, const char* b) {
+  if (r.contains(a) && r[a].is_object() && r[a].contains(b) && r[a][b].is_string()) return r[a][b].get<std::string>();
+  return "";
+}
+
+void read_report(const std::filesystem::path& report, PlanFolder& plan) {
+  std::ifstream in(report);
+  json r;
+  try {
+    in >> r;
+  } catch (const json::exception& e) {
+    throw InputError(report.string() + ": not valid JSON (" + e.what() + ")");
+  }
+  plan.has_report = true;
+  plan.v_max_mps = report_param(r, "limits", "v_max_mps");
+  plan.a_max_mps2 = report_param(r, "limits", "a_max_mps2");
+  plan.j_max_mps3 = report_param(r, "limits", "j_max_mps3");
+  plan.yaw_rate_max_radps = report_param(r, "limits", "yaw_rate_max_radps");
+  plan.pitch_rate_max_radps = report_param(r, "limits", "pitch_rate_max_radps");
+  plan.camera_pitch_min_deg = report_param(r, "camera", "pitch_min_deg");
+  plan.camera_pitch_max_deg = report_param(r, "camera", "pitch_max_deg");
+  plan.drone_radius_m = report_param(r, "scene", "drone_radius_m");
+  plan.map_resolution_m = report_param(r, "scene", "map_resolution_m");
+  plan.safe_margin_m = report_param(r, "viewpoints", "safe_margin_m");
+  plan.has_ground = report_flag(r, "scene", "has_ground");
+  plan.ground_z_m = report_param(r, "scene", "ground_z_m");
+  if (r.contains("metrics") && r["metrics"].is_object() && r["metrics"].contains("execution_time_s"))
+    plan.execution_time_s = as_number(r["metrics"]["execution_time_s"]);
+  plan.cloud_offset_m = report_offset(r);
+  plan.input_cloud = report_text(r, "input", "cloud");
+  if (plan.input_cloud.empty()) plan.input_cloud = report_text(r, "input", "path");
+  if (r.contains("violations") && r["violations"].is_array())
+    for (const auto& v : r["violations"]) plan.violations.push_back(v.is_string() ? v.get<std::string>() : v.dump());
+}
+
+// trajectory_pieces.json is written in the planner's local frame; the plan's CSV files are in the
+// cloud's input frame (local + cloud offset). Shifting the constant terms moves it there.
+Trajectory in_plan_frame(const Trajectory& local, const Vec3& offset) {
+  std::vector<TrajectoryPiece> pieces = local.pieces();
+  for (auto& p : pieces)
+    for (int d = 0; d < 3; ++d) p.coefficients(0, d) += offset[d];
+  Trajectory t(std::move(pieces));
+  t.set_pitch_range(local.pitch_min_rad(), local.pitch_max_rad());
+  return t;
+}
+
 }  // namespace
 
 PlanFolder read_plan_folder(const std::filesystem::path& dir) {
@@ -67,23 +135,11 @@ PlanFolder read_plan_folder(const std::filesystem::path& dir) {
   PlanFolder plan;
   plan.viewpoints = read_viewpoints_csv((dir / "viewpoints.csv").string());
   plan.path = read_path_csv((dir / "path.csv").string());
-  const fs::path report = dir / "report.json";
-  if (fs::exists(report)) {
-    std::ifstream in(report);
-    json r;
-    try {
-      in >> r;
-    } catch (const json::exception& e) {
-      throw InputError(report.string() + ": not valid JSON (" + e.what() + ")");
-    }
-    plan.has_report = true;
-    plan.v_max_mps = report_param(r, "limits", "v_max_mps");
-    plan.yaw_rate_max_radps = report_param(r, "limits", "yaw_rate_max_radps");
-    plan.cloud_offset_m = report_offset(r);
-    if (r.contains("violations") && r["violations"].is_array())
-      for (const auto& v : r["violations"])
-        plan.violations.push_back(v.is_string() ? v.get<std::string>() : v.dump());
-  }
+  if (fs::exists(dir / "report.json")) read_report(dir / "report.json", plan);
+  if (fs::exists(dir / "trajectory_pieces.json"))
+    plan.trajectory = in_plan_frame(read_trajectory_pieces_json(dir / "trajectory_pieces.json"),
+                                    plan.cloud_offset_m.value_or(Vec3::Zero()));
+  if (fs::exists(dir / "photos.csv")) plan.photos = read_photos_csv((dir / "photos.csv").string());
   return plan;
 }
 
@@ -107,46 +163,31 @@ Autopilot parse_autopilot(const std::string& name) {
 
 std::string to_string(Autopilot a) { return a == Autopilot::px4 ? "px4" : "ardupilot"; }
 
+FlightMode parse_flight_mode(const std::string& name) {
+  if (name == "trajectory") return FlightMode::trajectory;
+  if (name == "path") return FlightMode::path;
+  throw InputError("--follow \"" + name + "\": expected trajectory (fly the optimised trajectory without stopping) "
+                   "or path (stop and go at each viewpoint)");
+}
+
+std::string to_string(FlightMode m) { return m == FlightMode::trajectory ? "trajectory" : "path"; }
+
 Mission build_mission(const PlanFolder& plan, const Georeference& georef, const MissionOptions& o) {
   if (plan.path.empty()) throw InputError("path.csv: no waypoints; the plan has no flight to export");
   if (!(o.speed_mps > 0.0)) throw InputError("speed must be > 0 m/s (limits.v_max_mps or --speed)");
-  if (!(o.takeoff_height_m >= 0.0)) throw InputError("--takeoff-height must be >= 0 m");
   if (!(o.photo_hold_s >= 0.0)) throw InputError("--hold must be >= 0 s");
-  if (!(o.gimbal_pitch_min_deg < o.gimbal_pitch_max_deg))
-    throw InputError("--gimbal-pitch-range MIN,MAX needs MIN < MAX");
-
-  Mission m;
-  m.speed_mps = o.speed_mps;
-  m.takeoff_height_m = o.takeoff_height_m;
-  m.photo_hold_s = o.photo_hold_s;
-  m.gimbal_pitch_min_deg = o.gimbal_pitch_min_deg;
-  m.gimbal_pitch_max_deg = o.gimbal_pitch_max_deg;
-  m.georeference = georef.describe();
   const auto& path = plan.path;
-  m.home_m = o.home_m.value_or(path.front().pose.position);
-  m.home = georef.to_geodetic(m.home_m);
-  m.starts_at_home = (path.front().pose.position - m.home_m).norm() <= o.home_tolerance_m;
-  m.end_distance_to_home_m = (path.back().pose.position - m.home_m).norm();
-  m.ends_at_home = path.size() > 1 && m.end_distance_to_home_m <= o.home_tolerance_m;
-
-  const auto make = [&](WaypointRole role, const Vec3& p, const Pose& pose, int row) {
-    MissionWaypoint w;
-    w.role = role;
-    w.local_m = p;
-    w.geo = georef.to_geodetic(p);
-    // Relative altitude as the controller measures it: the ellipsoidal height difference to home
-    // (not local z, which departs from it by the Earth's curvature, ~2 cm at 500 m).
-    w.height_m = w.geo.height_m - m.home.height_m;
-    w.heading_deg = georef.heading_deg(p, pose.yaw_rad);
-    w.gimbal_pitch_deg = rad2deg(pose.pitch_rad);
-    w.gimbal_command_deg = std::clamp(w.gimbal_pitch_deg, o.gimbal_pitch_min_deg, o.gimbal_pitch_max_deg);
-    w.path_row = row;
-    return w;
-  };
+  Mission m = detail::start_mission(FlightMode::path, path.front().pose.position, path.back().pose.position, georef, o);
+  m.ends_at_home = m.ends_at_home && path.size() > 1;  // a one-point path goes nowhere and back
+  m.photos_from = "viewpoints";
+  m.photo_hold_s = o.photo_hold_s;
+  m.trajectory_time_s = plan.trajectory ? std::optional<double>(plan.trajectory->duration_s()) : plan.execution_time_s;
+  const detail::WaypointMaker make(m, georef);
 
   const int n = static_cast<int>(path.size());
-  const int first = m.starts_at_home ? 1 : 0;              // row 0 at home is the takeoff climb
-  const int last = m.ends_at_home ? n - 2 : n - 1;         // the last row at home is the landing
+  const int first = m.starts_at_home ? 1 : 0;  // row 0 at (or right above) home is the takeoff
+  const bool hover_replaces_end = m.ends_at_home && !m.takeoff_to_start;
+  const int last = hover_replaces_end ? n - 2 : n - 1;  // the last row at home is the landing
   std::set<int> visited;
   for (int r = first; r <= last; ++r) {
     const Waypoint& wp = path[r];
@@ -154,28 +195,41 @@ Mission build_mission(const PlanFolder& plan, const Georeference& georef, const 
       throw InputError("path.csv row " + std::to_string(r + 1) + ": viewpoint " + std::to_string(wp.viewpoint) +
                        " but viewpoints.csv has " + std::to_string(plan.viewpoints.size()) +
                        " rows; the two files are not from the same plan");
+    MissionWaypoint w;
     if (wp.viewpoint >= 0) {
       // The camera pose of the photo is the viewpoint's (viewpoints.csv); the path visits it.
       const Pose& vp = plan.viewpoints[wp.viewpoint].pose;
-      MissionWaypoint w = make(WaypointRole::viewpoint, vp.position, vp, r);
+      w = make(WaypointRole::photo, vp);
+      w.photo = static_cast<int>(m.photos.size());
       w.viewpoint = wp.viewpoint;
+      m.photos.push_back({-1.0, vp, wp.viewpoint});
       visited.insert(wp.viewpoint);
-      m.waypoints.push_back(w);
     } else {
-      m.waypoints.push_back(make(r == 0 ? WaypointRole::start : WaypointRole::pass_through, wp.pose.position, wp.pose, r));
+      const bool above_home = m.ends_at_home && r == n - 1;
+      w = make(r == 0 ? WaypointRole::start : above_home ? WaypointRole::home_hover : WaypointRole::pass_through, wp.pose);
     }
-  }
-  if (m.ends_at_home) {
-    // Hover above home facing the planned final heading, then land (the takeoff climb reversed).
-    MissionWaypoint w = make(WaypointRole::home_hover, m.home_m, path.back().pose, n - 1);
-    w.geo.height_m = m.home.height_m + o.takeoff_height_m;
-    w.height_m = o.takeoff_height_m;
-    w.local_m = georef.to_local(w.geo);
+    w.path_row = r;
+    w.speed_mps = o.speed_mps;
     m.waypoints.push_back(w);
   }
+  if (hover_replaces_end) m.waypoints.push_back(make.hover_above_home(path.back().pose, n - 1));
   for (int v = 0; v < static_cast<int>(plan.viewpoints.size()); ++v)
     if (!visited.count(v)) m.viewpoints_not_on_path.push_back(v);
   return m;
+}
+
+std::vector<std::string> photos_beyond_gimbal(const Mission& m, double min_deg, double max_deg) {
+  std::vector<std::string> out;
+  for (const auto& w : m.waypoints) {
+    if (w.photo < 0 || (w.gimbal_pitch_deg >= min_deg - 1e-9 && w.gimbal_pitch_deg <= max_deg + 1e-9)) continue;
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(1);
+    s << (w.viewpoint >= 0 ? "viewpoint " + std::to_string(w.viewpoint) : "photo " + std::to_string(w.photo)) << " ("
+      << w.gimbal_pitch_deg << " deg)";
+    out.push_back(s.str());
+  }
+  return out;
 }
 
 }  // namespace fcplan::io

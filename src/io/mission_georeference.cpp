@@ -150,6 +150,32 @@ double Georeference::yaw_rad(const Vec3& p, double heading) const {
   return wrap_angle(yaw);
 }
 
+struct NedFrame::Impl {
+  GeographicLib::LocalCartesian tangent;
+};
+
+NedFrame::NedFrame(const GeoPoint& origin)
+    : impl_(std::make_unique<Impl>(Impl{GeographicLib::LocalCartesian(origin.lat_deg, origin.lon_deg, origin.height_m,
+                                                                       GeographicLib::Geocentric::WGS84())})) {}
+NedFrame::NedFrame(const NedFrame& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
+NedFrame& NedFrame::operator=(const NedFrame& o) {
+  impl_ = std::make_unique<Impl>(*o.impl_);
+  return *this;
+}
+NedFrame::~NedFrame() = default;
+
+Vec3 NedFrame::ned(const GeoPoint& p) const {
+  double e = 0, n = 0, u = 0;
+  impl_->tangent.Forward(p.lat_deg, p.lon_deg, p.height_m, e, n, u);
+  return Vec3(n, e, -u);
+}
+
+GeoPoint NedFrame::geodetic(const Vec3& ned) const {
+  GeoPoint g;
+  impl_->tangent.Reverse(ned.y(), ned.x(), -ned.z(), g.lat_deg, g.lon_deg, g.height_m);
+  return g;
+}
+
 std::string Georeference::describe() const {
   std::ostringstream s;
   s.precision(10);

@@ -37,9 +37,7 @@ std::string kml_document(const Mission& m, const KmlOptions& o) {
     coords += ' ';
     coords += coord(g, height(g, rel));
   };
-  GeoPoint climb = m.home;
-  climb.height_m += m.takeoff_height_m;
-  add(climb, m.takeoff_height_m);
+  add(m.takeoff_top, m.takeoff_height_m);
   for (const auto& w : m.waypoints) add(w.geo, w.height_m);
   if (m.ends_at_home) add(m.home, 0.0);
   x.open("Placemark");
@@ -62,13 +60,14 @@ std::string kml_document(const Mission& m, const KmlOptions& o) {
   x.open("Folder");
   x.leaf("name", "viewpoints");
   for (const auto& w : m.waypoints) {
-    if (w.role != WaypointRole::viewpoint) continue;
+    if (w.photo < 0) continue;
     x.open("Placemark");
-    x.leaf("name", "viewpoint " + std::to_string(w.viewpoint));
+    x.leaf("name", w.viewpoint >= 0 ? "viewpoint " + std::to_string(w.viewpoint) : "photo " + std::to_string(w.photo));
     x.leaf("description", "heading " + num(w.heading_deg, 1) + " deg, gimbal pitch " + num(w.gimbal_pitch_deg, 1) +
                               " deg" + (w.gimbal_command_deg != w.gimbal_pitch_deg ? " (gimbal limit: " +
                               num(w.gimbal_command_deg, 1) + " deg)" : "") + ", " + num(w.height_m, 2) +
-                              " m above home, path row " + std::to_string(w.path_row));
+                              " m above home" + (w.path_row >= 0 ? ", path row " + std::to_string(w.path_row)
+                                                                   : ", t = " + num(w.t_s, 1) + " s"));
     x.open("Point");
     x.leaf("altitudeMode", mode);
     x.leaf("coordinates", coord(w.geo, height(w.geo, w.height_m)));

@@ -13,14 +13,18 @@ namespace {
 using detail::num;
 using detail::XmlWriter;
 
-// The waypoints DJI flies: the climb point above home, then the mission's waypoints.
+constexpr const char* kStop = "toPointAndStopWithDiscontinuityCurvature";
+constexpr const char* kPass = "toPointAndPassWithContinuityCurvature";
+
+// The waypoints DJI flies: the top of the climb above home, then the mission's waypoints.
 std::vector<MissionWaypoint> dji_waypoints(const Mission& m) {
   std::vector<MissionWaypoint> out;
   MissionWaypoint climb;
   climb.role = WaypointRole::start;
-  climb.geo = m.home;
-  climb.geo.height_m += m.takeoff_height_m;
+  climb.geo = m.takeoff_top;
+  climb.local_m = m.takeoff_top_m;
   climb.height_m = m.takeoff_height_m;
+  climb.speed_mps = m.speed_mps;
   if (!m.waypoints.empty()) {
     climb.heading_deg = m.waypoints.front().heading_deg;
     climb.gimbal_command_deg = m.waypoints.front().gimbal_command_deg;
@@ -28,6 +32,13 @@ std::vector<MissionWaypoint> dji_waypoints(const Mission& m) {
   out.push_back(climb);
   out.insert(out.end(), m.waypoints.begin(), m.waypoints.end());
   return out;
+}
+
+// Follow mode flies through every waypoint but the two ends, turning within its corner radius
+// ("Turns before waypoint. Flies through.": toPointAndPassWithContinuityCurvature with
+// useStraightLine 1 and the turn damping distance, DJI WPML common elements).
+bool passes(const Mission& m, std::size_t index, std::size_t count) {
+  return m.mode == FlightMode::trajectory && index > 0 && index + 1 < count;
 }
 
 void mission_config(XmlWriter& x, const Mission& m, const WpmlOptions& o, bool is_template) {
@@ -59,7 +70,53 @@ void heading_param(XmlWriter& x, const std::string& tag, double heading_deg) {
   x.close();
 }
 
-// On arrival at a viewpoint: turn the gimbal to the planned pitch, then take the photo.
+void take_photo(XmlWriter& x, const MissionWaypoint& w, int action_id, const WpmlOptions& o) {
+  x.open("wpml:action");
+  x.leaf("wpml:actionId", action_id);
+  x.leaf("wpml:actionActuatorFunc", "takePhoto");
+  x.open("wpml:actionActuatorFuncParam");
+  x.leaf("wpml:fileSuffix", w.viewpoint >= 0 ? "vp" + std::to_string(w.viewpoint) : "photo" + std::to_string(w.photo));
+  x.leaf("wpml:payloadPositionIndex", o.payload_position);
+  x.close();
+  x.close();
+}
+
+// Follow mode: the photo on arrival, flying through.
+void photo_on_the_fly(XmlWriter& x, const MissionWaypoint& w, int index, int group_id, const WpmlOptions& o) {
+  x.open("wpml:actionGroup");
+  x.leaf("wpml:actionGroupId", group_id);
+  x.leaf("wpml:actionGroupStartIndex", index);
+  x.leaf("wpml:actionGroupEndIndex", index);
+  x.leaf("wpml:actionGroupMode", "sequence");
+  x.open("wpml:actionTrigger");
+  x.leaf("wpml:actionTriggerType", "reachPoint");
+  x.close();
+  take_photo(x, w, 0, o);
+  x.close();
+}
+
+// Follow mode: the gimbal turns evenly to the next waypoint's pitch along the leg from `index`.
+void gimbal_along_leg(XmlWriter& x, double pitch_deg, int index, int group_id, const WpmlOptions& o) {
+  x.open("wpml:actionGroup");
+  x.leaf("wpml:actionGroupId", group_id);
+  x.leaf("wpml:actionGroupStartIndex", index);
+  x.leaf("wpml:actionGroupEndIndex", index + 1);
+  x.leaf("wpml:actionGroupMode", "sequence");
+  x.open("wpml:actionTrigger");
+  x.leaf("wpml:actionTriggerType", "betweenAdjacentPoints");
+  x.close();
+  x.open("wpml:action");
+  x.leaf("wpml:actionId", 0);
+  x.leaf("wpml:actionActuatorFunc", "gimbalEvenlyRotate");
+  x.open("wpml:actionActuatorFuncParam");
+  x.leaf("wpml:gimbalPitchRotateAngle", num(pitch_deg, 2));
+  x.leaf("wpml:payloadPositionIndex", o.payload_position);
+  x.close();
+  x.close();
+  x.close();
+}
+
+// Path mode, on arrival at a viewpoint: turn the gimbal to the planned pitch, then take the photo.
 void photo_actions(XmlWriter& x, const MissionWaypoint& w, int index, int group_id, const WpmlOptions& o) {
   x.open("wpml:actionGroup");
   x.leaf("wpml:actionGroupId", group_id);
@@ -86,19 +143,24 @@ void photo_actions(XmlWriter& x, const MissionWaypoint& w, int index, int group_
   x.leaf("wpml:payloadPositionIndex", o.payload_position);
   x.close();
   x.close();
-  x.open("wpml:action");
-  x.leaf("wpml:actionId", 1);
-  x.leaf("wpml:actionActuatorFunc", "takePhoto");
-  x.open("wpml:actionActuatorFuncParam");
-  x.leaf("wpml:fileSuffix", "vp" + std::to_string(w.viewpoint));
-  x.leaf("wpml:payloadPositionIndex", o.payload_position);
-  x.close();
-  x.close();
+  take_photo(x, w, 1, o);
   x.close();
 }
 
-void placemark(XmlWriter& x, const Mission& m, const MissionWaypoint& w, int index, int& group_id,
+void turn_param(XmlWriter& x, bool pass, double damping_m) {
+  x.open("wpml:waypointTurnParam");
+  x.leaf("wpml:waypointTurnMode", pass ? kPass : kStop);
+  x.leaf("wpml:waypointTurnDampingDist", pass ? num(damping_m, 2) : "0");
+  x.close();
+}
+
+void placemark(XmlWriter& x, const Mission& m, const std::vector<MissionWaypoint>& wps, std::size_t i, int& group_id,
                const WpmlOptions& o, bool is_template) {
+  const MissionWaypoint& w = wps[i];
+  const int index = static_cast<int>(i);
+  const bool follow = m.mode == FlightMode::trajectory;
+  const bool pass = passes(m, i, wps.size());
+  const double speed = follow ? std::max(w.speed_mps, 0.1) : m.speed_mps;  // documented (0, max]
   x.open("Placemark");
   x.open("Point");
   x.leaf("coordinates", num(w.geo.lon_deg, 10) + "," + num(w.geo.lat_deg, 10));
@@ -108,21 +170,29 @@ void placemark(XmlWriter& x, const Mission& m, const MissionWaypoint& w, int ind
     x.leaf("wpml:ellipsoidHeight", num(w.geo.height_m, 3));
     x.leaf("wpml:height", num(w.height_m, 3));
     x.leaf("wpml:useGlobalHeight", 0);
-    x.leaf("wpml:useGlobalSpeed", 1);
+    x.leaf("wpml:useGlobalSpeed", follow ? 0 : 1);
+    if (follow) x.leaf("wpml:waypointSpeed", num(speed, 2));
     x.leaf("wpml:useGlobalHeadingParam", 0);
     heading_param(x, "wpml:waypointHeadingParam", w.heading_deg);
-    x.leaf("wpml:useGlobalTurnParam", 1);
+    x.leaf("wpml:useGlobalTurnParam", follow ? 0 : 1);
+    if (follow) {
+      turn_param(x, pass, w.corner_radius_m);
+      x.leaf("wpml:useStraightLine", 1);
+    }
     x.leaf("wpml:gimbalPitchAngle", num(w.gimbal_command_deg, 2));
   } else {
     x.leaf("wpml:executeHeight", num(w.height_m, 3));
-    x.leaf("wpml:waypointSpeed", num(m.speed_mps, 2));
+    x.leaf("wpml:waypointSpeed", num(speed, 2));
     heading_param(x, "wpml:waypointHeadingParam", w.heading_deg);
-    x.open("wpml:waypointTurnParam");
-    x.leaf("wpml:waypointTurnMode", "toPointAndStopWithDiscontinuityCurvature");
-    x.leaf("wpml:waypointTurnDampingDist", 0);
-    x.close();
+    turn_param(x, pass, w.corner_radius_m);
+    if (follow) x.leaf("wpml:useStraightLine", 1);
   }
-  if (w.role == WaypointRole::viewpoint) photo_actions(x, w, index, group_id++, o);
+  if (w.photo >= 0) {
+    if (follow) photo_on_the_fly(x, w, index, group_id++, o);
+    else photo_actions(x, w, index, group_id++, o);
+  }
+  if (follow && i + 1 < wps.size() && std::abs(wps[i + 1].gimbal_command_deg - w.gimbal_command_deg) > 0.005)
+    gimbal_along_leg(x, wps[i + 1].gimbal_command_deg, index, group_id++, o);
   x.close();
 }
 
@@ -144,7 +214,8 @@ std::string document(const Mission& m, const WpmlOptions& o, bool is_template) {
     x.leaf("wpml:globalHeight", num(m.takeoff_height_m, 3));
     x.leaf("wpml:gimbalPitchMode", "usePointSetting");
     heading_param(x, "wpml:globalWaypointHeadingParam", 0.0);
-    x.leaf("wpml:globalWaypointTurnMode", "toPointAndStopWithDiscontinuityCurvature");
+    x.leaf("wpml:globalWaypointTurnMode", m.mode == FlightMode::trajectory ? kPass : kStop);
+    if (m.mode == FlightMode::trajectory) x.leaf("wpml:globalUseStraightLine", 1);
   } else {
     x.leaf("wpml:executeHeightMode", "relativeToStartPoint");
     x.leaf("wpml:waylineId", 0);
@@ -152,7 +223,7 @@ std::string document(const Mission& m, const WpmlOptions& o, bool is_template) {
   }
   int group_id = 0;
   const auto wps = dji_waypoints(m);
-  for (std::size_t i = 0; i < wps.size(); ++i) placemark(x, m, wps[i], static_cast<int>(i), group_id, o, is_template);
+  for (std::size_t i = 0; i < wps.size(); ++i) placemark(x, m, wps, i, group_id, o, is_template);
   return x.finish();
 }
 

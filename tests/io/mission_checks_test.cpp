@@ -5,7 +5,7 @@
 
 #include "fcplan/core/angles.hpp"
 #include "fcplan/core/error.hpp"
-#include "fcplan/io/mission/mission.hpp"
+#include "fcplan/io/mission/checks.hpp"
 #include "mission_test_support.hpp"
 
 namespace fcplan {
@@ -35,7 +35,7 @@ TEST(MissionBuild, RingPlanFliesEveryViewpointAndLandsAtHome) {
   EXPECT_NEAR(m.waypoints.back().height_m, 2.5, 1e-9);
   for (int k = 0; k < 8; ++k) {
     const auto& w = m.waypoints[1 + k];
-    EXPECT_EQ(w.role, io::WaypointRole::viewpoint);
+    EXPECT_EQ(w.role, io::WaypointRole::photo);
     EXPECT_EQ(w.viewpoint, k);
     EXPECT_LT((w.local_m - plan.viewpoints[k].pose.position).norm(), 1e-12);
     EXPECT_NEAR(w.height_m, 6.0, 0.001);  // z above home, up to the Earth's curvature over 8 m
@@ -50,7 +50,7 @@ TEST(MissionBuild, PathWithoutReturnIsWarnedAndNotClosed) {
   o.return_home = false;
   const auto m = io::build_mission(test::ring_plan(o), kGeo, {});
   EXPECT_FALSE(m.ends_at_home);
-  EXPECT_EQ(m.waypoints.back().role, io::WaypointRole::viewpoint);  // nothing invented after it
+  EXPECT_EQ(m.waypoints.back().role, io::WaypointRole::photo);  // nothing invented after it
   EXPECT_NEAR(m.end_distance_to_home_m, std::hypot(12.0 - 8.0 * std::cos(2 * std::numbers::pi * 7 / 8), 8.0 * std::sin(2 * std::numbers::pi * 7 / 8), 6.0), 1e-9);
   const auto c = check(m);
   ASSERT_TRUE(has(c, "no_return"));
@@ -61,7 +61,9 @@ TEST(MissionBuild, GimbalOutOfRangeIsNamedAndClamped) {
   auto plan = test::ring_plan();
   plan.viewpoints[3].pose.pitch_rad = deg2rad(45.0);
   plan.viewpoints[5].pose.pitch_rad = deg2rad(-95.0);
-  io::MissionOptions o;  // default gimbal -90..30
+  io::MissionOptions o;  // a typical DJI enterprise gimbal, narrower than the planner's -85..70
+  o.gimbal_pitch_min_deg = -90;
+  o.gimbal_pitch_max_deg = 30;
   const auto m = io::build_mission(plan, kGeo, o);
   const auto c = check(m);
   EXPECT_TRUE(has(c, "gimbal_range", 3));

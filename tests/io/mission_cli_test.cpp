@@ -1,6 +1,5 @@
 // `fcplan export` end to end: a plan folder by hand in, mission files and the check summary out.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <fstream>
@@ -15,29 +14,25 @@
 namespace fcplan {
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string err;
-};
-
-Run run(const std::string& args, const std::filesystem::path& dir) {
-  const auto err = dir / "stderr.txt";
-  const std::string cmd = test::cli() + " export " + args + " 2> " + err.string() + " > /dev/null";
-  const int status = std::system(cmd.c_str());
-  Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err);
-  std::stringstream s;
-  s << in.rdbuf();
-  r.err = s.str();
-  return r;
-}
+using test::run_export;
+const auto run = [](const std::string& args, const std::filesystem::path& dir) { return run_export(args, dir); };
 
 TEST(MissionCli, ExportsAllFormatsWithTheCheckSummary) {
   const auto dir = test::temp_dir("cli-export");
   test::write_plan(dir, test::ring_plan(), R"({"parameters": {"limits.v_max_mps": "3.0"}})");
-  const auto r = run(dir.string() + " --origin 47.3977,8.5456,488 --format all --gimbal-pitch-range -90,-20", dir);
+  // Every viewpoint looks down by about 17 degrees, above the -20 degree maximum given: refused
+  // as a rejected plan is, naming the viewpoints; nothing is written.
+  const std::string args = dir.string() + " --origin 47.3977,8.5456,488 --format all --gimbal-pitch-range -90,-20";
+  auto r = run(args, dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("cannot take 8 of the 8 photos"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("viewpoint 7 (-17.1 deg)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "mission.plan"));
+  // The plan folder has no trajectory: the stop-and-go path, said so.
+  r = run(args + " --force", dir);
   ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("no trajectory_pieces.json"), std::string::npos) << r.err;
   for (const char* f : {"mission.plan", "mission.kmz", "mission.kml", "mission_check.json"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   std::ifstream plan_in(dir / "mission.plan");
@@ -49,8 +44,7 @@ TEST(MissionCli, ExportsAllFormatsWithTheCheckSummary) {
   ASSERT_EQ(check["exports"].size(), 3u);
   EXPECT_EQ(check["exports"][0]["format"], "qgc");
   EXPECT_EQ(check["exports"][0]["photos"], 8);
-  // Every viewpoint looks down by about 11 degrees, above the -20 degree maximum given: 8 warnings
-  // naming each viewpoint, printed and in the summary.
+  // --force exports them clamped: 8 warnings naming each viewpoint, printed and in the summary.
   int gimbal = 0;
   for (const auto& w : check["exports"][0]["warnings"]) gimbal += w["code"] == "gimbal_range";
   EXPECT_EQ(gimbal, 8);

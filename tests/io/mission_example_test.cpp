@@ -124,10 +124,11 @@ int run(const std::string& args) {
 
 TEST(MissionExample, CommittedFilesLoad) {
   const fs::path dir = example_dir();
-  for (const char* f : {"viewpoints.csv", "path.csv", "report.json", "mission.plan", "mission.kmz", "mission.kml",
-                        "mission_check.json", "ardupilot/mission.plan"})
+  for (const char* f : {"viewpoints.csv", "path.csv", "report.json", "trajectory_pieces.json", "mission.plan",
+                        "mission.kmz", "mission.kml", "mission_check.json", "setpoints.csv", "ardupilot/mission.plan",
+                        "path/mission.plan"})
     ASSERT_TRUE(fs::exists(dir / f)) << "docs/examples/demo-tower/" << f << " is missing (scripts/make_examples.sh)";
-  for (const char* f : {"mission.plan", "ardupilot/mission.plan"}) {
+  for (const char* f : {"mission.plan", "ardupilot/mission.plan", "path/mission.plan"}) {
     const json plan = read_json(dir / f);
     const auto problems = test::validate_qgc_plan(plan);
     EXPECT_TRUE(problems.empty()) << f << ": " << problems.front();
@@ -135,6 +136,8 @@ TEST(MissionExample, CommittedFilesLoad) {
   }
   EXPECT_EQ(read_json(dir / "mission.plan")["mission"]["firmwareType"], 12);  // PX4
   EXPECT_EQ(read_json(dir / "ardupilot/mission.plan")["mission"]["firmwareType"], 3);
+  EXPECT_EQ(read_json(dir / "mission_check.json")["mode"], "trajectory");  // the default
+  EXPECT_EQ(read_json(dir / "path/mission_check.json")["mode"], "path");
 
   const auto entries = io::read_zip(dir / "mission.kmz");
   ASSERT_EQ(entries.size(), 2u);
@@ -158,14 +161,20 @@ TEST(MissionExample, ReExportGivesTheCommittedStructure) {
   const fs::path src = example_dir();
   if (!fs::exists(src / "path.csv")) GTEST_FAIL() << "docs/examples/demo-tower is missing (scripts/make_examples.sh)";
   const fs::path dir = test::temp_dir("mission-example");
-  for (const char* f : {"viewpoints.csv", "path.csv", "report.json"}) fs::copy_file(src / f, dir / f);
+  for (const char* f : {"viewpoints.csv", "path.csv", "report.json", "trajectory_pieces.json"}) fs::copy_file(src / f, dir / f);
   const std::string origin = " --origin 47.3977,8.5456,488";
   ASSERT_EQ(run(dir.string() + origin + " --format all"), 0);
   fs::create_directories(dir / "ardupilot");
-  ASSERT_EQ(run(dir.string() + origin + " --format qgc --autopilot ardupilot --out " + (dir / "ardupilot" / "mission.plan").string()), 0);
+  fs::create_directories(dir / "path");
+  ASSERT_EQ(run(dir.string() + origin + " --format qgc --autopilot ardupilot --no-setpoints --out " +
+                (dir / "ardupilot" / "mission.plan").string()), 0);
+  ASSERT_EQ(run(dir.string() + origin + " --format qgc --follow path --no-setpoints --out " +
+                (dir / "path" / "mission.plan").string()), 0);
 
-  for (const char* f : {"mission.plan", "mission_check.json", "ardupilot/mission.plan", "ardupilot/mission_check.json"})
+  for (const char* f : {"mission.plan", "mission_check.json", "ardupilot/mission.plan", "ardupilot/mission_check.json",
+                        "path/mission.plan", "path/mission_check.json"})
     expect_same_json(read_json(src / f), read_json(dir / f), f);
+  expect_same_text(read_text(src / "setpoints.csv"), read_text(dir / "setpoints.csv"), "setpoints.csv");
   expect_same_xml_text(read_text(src / "mission.kml"), read_text(dir / "mission.kml"), "mission.kml");
   const auto committed = io::read_zip(src / "mission.kmz"), fresh = io::read_zip(dir / "mission.kmz");
   ASSERT_EQ(committed.size(), fresh.size());

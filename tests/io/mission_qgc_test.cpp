@@ -22,7 +22,7 @@ double param(const json& item, int i) {
 // Writes the plan, reads it back from the file and validates it.
 json round_trip(const io::Mission& m, const io::QgcOptions& o, const std::string& name) {
   const auto path = test::temp_dir(name) / "mission.plan";
-  io::write_qgc_plan(path, io::qgc_plan(m, o));
+  io::write_qgc_plan(path, io::qgc_plans(m, o).front());
   std::ifstream in(path);
   const json j = json::parse(in);
   const auto problems = test::validate_qgc_plan(j);
@@ -68,7 +68,10 @@ TEST(MissionQgc, Px4PlanParsesBackAndMatchesThePlanWithinOneCentimetre) {
 TEST(MissionQgc, Px4PointsTheGimbalBeforeAndShootsAfterEachViewpoint) {
   auto plan = test::ring_plan();
   plan.viewpoints[2].pose.pitch_rad = deg2rad(50.0);  // beyond the gimbal: clamped to +30
-  const auto m = io::build_mission(plan, kGeo, {});
+  io::MissionOptions o;
+  o.gimbal_pitch_min_deg = -90.0;
+  o.gimbal_pitch_max_deg = 30.0;
+  const auto m = io::build_mission(plan, kGeo, o);
   const json j = round_trip(m, {}, "qgc-px4-gimbal");
   const auto& items = j["mission"]["items"];
   int photos = 0;
@@ -140,7 +143,7 @@ TEST(MissionQgc, NoLandingWhenThePathDoesNotReturn) {
 
 TEST(MissionQgc, ValidatorRejectsBrokenPlans) {
   const auto m = io::build_mission(test::ring_plan(), kGeo, {});
-  json good = io::qgc_plan(m, {});
+  json good = io::qgc_plans(m, {}).front();
   EXPECT_TRUE(test::validate_qgc_plan(good).empty());
   json bad = good;
   bad["fileType"] = "Mission";

@@ -3,14 +3,20 @@
 // on the ground outside it, with the planned climb and return.
 #pragma once
 
+#include <sys/wait.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "fcplan/io/mission/mission.hpp"
 #include "fcplan/io/plan_files.hpp"
+#include "fcplan/io/trajectory_files.hpp"
 #include "fcplan/scenes/synthetic.hpp"
+#include "fcplan/trajectory/minco.hpp"
+#include "fcplan/trajectory/problem.hpp"
 
 namespace fcplan::test {
 
@@ -50,6 +56,73 @@ inline void write_plan(const std::filesystem::path& dir, const io::PlanFolder& p
   io::write_viewpoints_csv((dir / "viewpoints.csv").string(), plan.viewpoints);
   io::write_path_csv((dir / "path.csv").string(), plan.path);
   if (!report_json.empty()) std::ofstream(dir / "report.json") << report_json;
+}
+
+// A smooth trajectory through every path row (minimum jerk, at rest at both ends), each piece
+// about `speed_mps` on average and a whole number of 0.05 s long (so that 20 Hz setpoints fall on
+// the knots). Viewpoints are knots, as the planner's are.
+inline Trajectory path_trajectory(const io::PlanFolder& plan, double speed_mps = 1.5) {
+  const int n = static_cast<int>(plan.path.size());
+  MinimumJerk::Knots knots(n, kTrajectoryDims);
+  std::vector<double> yaw;
+  for (const auto& w : plan.path) yaw.push_back(w.pose.yaw_rad);
+  yaw = unwrap_yaw(yaw);
+  for (int i = 0; i < n; ++i) {
+    const auto& p = plan.path[i].pose;
+    knots.row(i) << p.position.x(), p.position.y(), p.position.z(), p.pitch_rad, yaw[i];
+  }
+  Eigen::VectorXd durations(n - 1);
+  for (int i = 0; i + 1 < n; ++i) {
+    const double len = (plan.path[i + 1].pose.position - plan.path[i].pose.position).norm();
+    durations[i] = std::max(1.0, 0.05 * std::ceil(len / speed_mps / 0.05));
+  }
+  MinimumJerk mj;
+  mj.solve(knots, durations);
+  return mj.trajectory();
+}
+
+// The cylinder of ring_plan() as a cloud file (x y z per line), in `dir`.
+inline std::filesystem::path write_cylinder_cloud(const std::filesystem::path& dir) {
+  const auto path = dir / "cylinder.xyz";
+  std::ofstream out(path);
+  out.precision(9);
+  for (const Vec3& p : scenes::cylinder().points) out << p.x() << " " << p.y() << " " << p.z() << "\n";
+  return path;
+}
+
+// A plan folder for the follow mode: the plan files, trajectory_pieces.json, the cylinder's cloud
+// and a report.json naming it, with the benchmark's limits; `ground` puts a ground at z = 0.
+inline Trajectory write_follow_plan(const std::filesystem::path& dir, const io::PlanFolder& plan, bool ground = false) {
+  const Trajectory t = path_trajectory(plan);
+  const auto cloud = write_cylinder_cloud(dir);
+  const std::string report = std::string(R"({"input": {"cloud": ")") + cloud.string() +
+      R"("}, "metrics": {"execution_time_s": )" + std::to_string(t.duration_s()) +
+      R"(}, "parameters": {"limits": {"v_max_mps": 2.0, "a_max_mps2": 1.0, "j_max_mps3": 0.5,
+      "yaw_rate_max_radps": 1.0, "pitch_rate_max_radps": 1.0}, "camera": {"pitch_min_deg": -85.0,
+      "pitch_max_deg": 70.0}, "scene": {"drone_radius_m": 0.3, "map_resolution_m": 0.4, "has_ground": )" +
+      (ground ? "true" : "false") + R"(, "ground_z_m": 0.0}}})";
+  write_plan(dir, plan, report);
+  io::write_trajectory_pieces_json(dir / "trajectory_pieces.json", t);
+  return t;
+}
+
+struct ExportRun {
+  int code = -1;
+  std::string err;
+};
+
+// `fcplan export ARGS`, its stderr kept in `dir`.
+inline ExportRun run_export(const std::string& args, const std::filesystem::path& dir) {
+  const auto err = dir / "stderr.txt";
+  const std::string cmd = std::string(FCPLAN_CLI) + " export " + args + " 2> " + err.string() + " > /dev/null";
+  const int status = std::system(cmd.c_str());
+  ExportRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err);
+  std::stringstream s;
+  s << in.rdbuf();
+  r.err = s.str();
+  return r;
 }
 
 // Zurich, on the ellipsoid near ground level.

@@ -61,7 +61,10 @@ void load_kmz(const std::filesystem::path& path, Kmz& kmz) {
 TEST(MissionWpml, KmzParsesBackAndMatchesThePlanWithinOneCentimetre) {
   auto plan = test::ring_plan();
   plan.viewpoints[6].pose.pitch_rad = deg2rad(-100.0);  // below the gimbal: clamped to -90
-  const auto m = io::build_mission(plan, kGeo, {});
+  io::MissionOptions o;
+  o.gimbal_pitch_min_deg = -90.0;
+  o.gimbal_pitch_max_deg = 30.0;
+  const auto m = io::build_mission(plan, kGeo, o);
   const auto path = test::temp_dir("wpml") / "mission.kmz";
   io::write_kmz(path, io::wpml_files(m, {}));
   Kmz kmz;

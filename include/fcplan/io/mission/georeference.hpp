@@ -63,6 +63,23 @@ class Georeference {
   std::unique_ptr<Impl> impl_;
 };
 
+// The local north-east-down frame at `origin` (a tangent plane on the WGS84 ellipsoid), the frame of
+// PX4's and ArduPilot's local position setpoints when `origin` is where the vehicle was armed.
+class NedFrame {
+ public:
+  explicit NedFrame(const GeoPoint& origin);
+  Vec3 ned(const GeoPoint& p) const;        // metres north, east, down of the origin
+  GeoPoint geodetic(const Vec3& ned) const;
+
+  NedFrame(const NedFrame&);
+  NedFrame& operator=(const NedFrame&);
+  ~NedFrame();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 // Wraps degrees into [0, 360).
 double wrap_heading_deg(double deg);
 

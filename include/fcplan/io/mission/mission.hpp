@@ -2,11 +2,17 @@
 // positions, heights above the takeoff point, true headings, gimbal pitch), shared by every
 // mission format (QGroundControl plan, DJI WPML, KML), and the limit checks reported to the user.
 //
-// The flight: take off vertically at home to `takeoff_height_m`, fly the planned path (viewpoints
-// and pass-through points in the order of path.csv), and, when the path returns home (the planner's
-// collision-free return, planning.return_home), hover `takeoff_height_m` above home and land there.
-// A path that does not end at home is never closed with an invented straight return: the mission
-// then ends at the last waypoint and `ends_at_home` is false (warned loudly).
+// Two ways to fly a plan (docs/flight-export.md):
+//  - follow the trajectory (the default): the waypoints of mission::follow_trajectory, flown
+//    through without stopping at the trajectory's speeds, a photo at each row of photos.csv (or
+//    where the trajectory passes each viewpoint);
+//  - follow the path (stop and go): path.csv's viewpoints and pass-through points, hovering at
+//    each viewpoint for its photo.
+// Home is where the aircraft is armed: the ground below the start when the plan knows a ground,
+// else the start, or the user's --home. The takeoff climbs vertically from home: to the start when
+// it lies above home, else to `takeoff_height_m`. When the flight returns to the start (the
+// planner's collision-free return, planning.return_home), it lands at home; a flight that ends
+// elsewhere is never closed with an invented straight return (`ends_at_home` false, warned loudly).
 #pragma once
 
 #include <filesystem>
@@ -17,6 +23,8 @@
 #include "fcplan/core/types.hpp"
 #include "fcplan/io/mission/georeference.hpp"
 #include "fcplan/io/plan_files.hpp"
+#include "fcplan/mission/follow.hpp"
+#include "fcplan/trajectory/trajectory.hpp"
 
 namespace fcplan::io {
 
@@ -24,16 +32,25 @@ namespace fcplan::io {
 struct PlanFolder {
   std::vector<ViewpointRow> viewpoints;  // viewpoints.csv
   std::vector<Waypoint> path;            // path.csv; row 0 is the start position
+  std::optional<Trajectory> trajectory;  // trajectory_pieces.json, moved into the plan files' frame
+                                         // (by cloud.offset_m) and with its gimbal pitch range
+  std::optional<std::vector<PhotoRow>> photos;  // photos.csv, the photo schedule
   bool has_report = false;               // report.json was found
-  std::optional<double> v_max_mps;       // report.json: parameters used, limits.v_max_mps
-  std::optional<double> yaw_rate_max_radps;  // report.json: limits.yaw_rate_max_radps
+  // report.json: the parameters used (each when present)
+  std::optional<double> v_max_mps, a_max_mps2, j_max_mps3, yaw_rate_max_radps, pitch_rate_max_radps;
+  std::optional<double> camera_pitch_min_deg, camera_pitch_max_deg;
+  std::optional<double> drone_radius_m, map_resolution_m, safe_margin_m;
+  std::optional<bool> has_ground;
+  std::optional<double> ground_z_m;
+  std::optional<double> execution_time_s;  // metrics.execution_time_s: the trajectory's duration
   std::optional<Vec3> cloud_offset_m;    // report.json: cloud.offset_m (local + offset = input frame)
+  std::string input_cloud;               // report.json: input.cloud (the file), else input.path
   std::vector<std::string> violations;   // report.json: the limits the plan's trajectory breaks (a
                                          // rejected plan, from <out>-rejected/)
 };
 
-// Reads DIR/viewpoints.csv, DIR/path.csv and, if present, DIR/report.json. Throws InputError
-// naming the file when one is missing or malformed.
+// Reads DIR/viewpoints.csv, DIR/path.csv and, if present, DIR/report.json, trajectory_pieces.json
+// and photos.csv. Throws InputError naming the file when one is missing or malformed.
 PlanFolder read_plan_folder(const std::filesystem::path& dir);
 
 // Whether every path and viewpoint position already looks like UTM (easting 100..900 km, northing
@@ -45,17 +62,23 @@ enum class Autopilot { px4, ardupilot };
 Autopilot parse_autopilot(const std::string& name);  // "px4" | "ardupilot"; InputError otherwise
 std::string to_string(Autopilot a);
 
+enum class FlightMode { trajectory, path };
+FlightMode parse_flight_mode(const std::string& name);  // "trajectory" | "path"; InputError otherwise
+std::string to_string(FlightMode m);
+
 struct MissionOptions {
-  std::optional<Vec3> home_m;       // takeoff and landing point; default: path row 0 (the start)
-  double speed_mps = 2.0;           // cruise speed (limits.v_max_mps)
-  double takeoff_height_m = 2.5;    // vertical climb above home before the first leg (and final hover)
-  double photo_hold_s = 1.0;        // hover at each viewpoint before the photo (settles yaw and gimbal)
-  double home_tolerance_m = 0.5;    // the path ends at home when its last point is this close
-  double gimbal_pitch_min_deg = -90.0;  // the drone's gimbal; typical DJI enterprise gimbals
-  double gimbal_pitch_max_deg = 30.0;
+  std::optional<Vec3> home_m;       // takeoff and landing point; default: the ground below the start
+  double speed_mps = 2.0;           // path mode: cruise speed (limits.v_max_mps)
+  double takeoff_height_m = 2.5;    // climb above home when the start is at home (and final hover)
+  double photo_hold_s = 1.0;        // path mode: hover at each viewpoint before the photo
+  double home_tolerance_m = 0.5;    // a path ends at home (or the start) when its last point is this close
+  double gimbal_pitch_min_deg = -85.0;  // the drone's gimbal (default: the plan's camera range)
+  double gimbal_pitch_max_deg = 70.0;
+  bool has_ground = false;          // the plan's ground (home lies on it below the start)
+  double ground_z_m = 0.0;
 };
 
-enum class WaypointRole { start, pass_through, viewpoint, home_hover };
+enum class WaypointRole { start, pass_through, photo, home_hover };
 
 struct MissionWaypoint {
   WaypointRole role = WaypointRole::pass_through;
@@ -63,72 +86,71 @@ struct MissionWaypoint {
   GeoPoint geo;                    // WGS84, ellipsoidal height
   double height_m = 0.0;           // above home (the relative altitude flight controllers use)
   double heading_deg = 0.0;        // vehicle heading, clockwise from true north, [0, 360)
+  double yaw_rad = 0.0;            // the planned yaw (follow mode: continuous along the flight)
   double gimbal_pitch_deg = 0.0;   // planned camera pitch (up > 0)
   double gimbal_command_deg = 0.0; // the pitch sent to the gimbal: planned, clamped to its range
-  int viewpoint = -1;              // row of viewpoints.csv, -1 when no photo is taken here
-  int path_row = -1;               // row of path.csv (-1 for the hover above home)
+  int photo = -1;                  // the photo taken here (index into Mission::photos), or -1
+  int viewpoint = -1;              // row of viewpoints.csv of that photo, -1 when none
+  int path_row = -1;               // path mode: row of path.csv (-1 for the hover above home)
+  double t_s = 0.0;                // follow mode: when the trajectory passes here
+  double speed_mps = 0.0;          // cruise speed of the leg from here to the next waypoint
+  double corner_radius_m = 0.0;    // follow mode: acceptance radius / turn damping distance
+  double ball_radius_m = 0.0;      // follow mode: the same before the legs' share (FollowWaypoint)
+};
+
+// The flight's own figures in follow mode (mission::FollowPath).
+struct FollowFigures {
+  double tolerance_m = 0.0;
+  double max_deviation_m = 0.0;
+  double min_leg_clearance_m = 0.0;
+  int samples = 0, forced_legs = 0;
+  bool clearance_checked = false;  // legs were checked against the cloud (and the map)
 };
 
 struct Mission {
+  FlightMode mode = FlightMode::path;
   Vec3 home_m = Vec3::Zero();
   GeoPoint home;
-  double speed_mps = 2.0;
-  double takeoff_height_m = 2.5;
+  std::string home_from;                   // "--home", "the ground below the start", "the start"
+  Vec3 start_m = Vec3::Zero();             // where the planned flight starts (path row 0)
+  double speed_mps = 2.0;                  // the first leg's speed (path mode: every leg's)
+  double takeoff_height_m = 2.5;           // the vertical climb from home
+  bool takeoff_to_start = false;           // the climb ends at the start, right above home
   double photo_hold_s = 1.0;
-  double gimbal_pitch_min_deg = -90.0, gimbal_pitch_max_deg = 30.0;
+  double gimbal_pitch_min_deg = -85.0, gimbal_pitch_max_deg = 70.0;
   std::vector<MissionWaypoint> waypoints;  // after the takeoff climb, in flight order
-  bool starts_at_home = true;              // path row 0 is home
-  bool ends_at_home = false;               // the path returns home: the mission lands there
-  double end_distance_to_home_m = 0.0;     // from the last path point to home
-  std::vector<int> viewpoints_not_on_path; // viewpoints.csv rows never visited: no photo
+  std::vector<mission::Photo> photos;      // the photos in flight order (plan frame)
+  std::string photos_from;                 // "photos.csv" or "viewpoints"
+  bool starts_at_home = true;              // the start is home, or right above it
+  bool ends_at_home = false;               // the flight returns home (or above it): it lands there
+  double end_distance_to_home_m = 0.0;     // from the last planned point to home (or the start above it)
+  std::vector<int> viewpoints_not_on_path; // viewpoints.csv rows never photographed
   std::string georeference;                // Georeference::describe()
+  FollowFigures follow;
+  std::optional<double> trajectory_time_s; // the trajectory's execution time, for comparison
+  // Where the takeoff climb ends: the start right above home, or home + takeoff_height_m.
+  GeoPoint takeoff_top;
+  Vec3 takeoff_top_m = Vec3::Zero();
 };
 
-// Builds the mission from the plan. Throws InputError when the path is empty or names a viewpoint
-// row that viewpoints.csv does not have; ConfigError-like InputError for bad options.
+// The stop-and-go mission of path.csv. Throws InputError when the path is empty or names a
+// viewpoint row that viewpoints.csv does not have, or for bad options.
 Mission build_mission(const PlanFolder& plan, const Georeference& georef, const MissionOptions& options);
 
-// ---- checks --------------------------------------------------------------------------------
+// The photos to take along the trajectory: every row of photos.csv when the plan has one, else one
+// at each viewpoint of the path, where the trajectory passes it (mission::viewpoint_pass_times).
+// `source` is set to "photos.csv" or "viewpoints". Needs plan.trajectory.
+std::vector<mission::Photo> follow_photos(const PlanFolder& plan, std::string& source);
 
-struct MissionLimits {
-  int max_items = 0;                  // 0 = the format's default (see default_max_items)
-  double max_height_m = 120.0;        // regulatory ceiling above the takeoff point (EU open category, FAA part 107)
-  double acceptance_radius_m = 2.0;   // waypoint radius of the controller
-  double max_leg_m = 1000.0;          // a longer leg is suspicious (wrong frame or origin?)
-};
+// The mission that flies `path` (mission::follow_trajectory of the plan's trajectory through
+// `photos`). Throws InputError for bad options or a path that does not start at the plan's start.
+Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& path,
+                             const std::vector<mission::Photo>& photos, const std::string& photos_from,
+                             const Georeference& georef, const MissionOptions& options);
 
-// The largest mission a controller accepts by default, in items:
-//  - PX4: 500 on NuttX flight controllers (NUM_MISSIONS_SUPPORTED, PX4-Autopilot PR #18827, 2021;
-//    boards may configure another value);
-//  - ArduPilot: about 700 on Pixhawk-class boards (ArduPilot issue #1132: "AC3.3 supports something
-//    like 700+ waypoints"; Mission Planner issue #1644 quotes 724);
-//  - DJI WPML: 65536 waypoints (wpml:index is documented in [0, 65535]).
-int default_max_items(const std::string& format, Autopilot autopilot);
-
-struct MissionIssue {
-  std::string code;     // "item_count", "below_home", "above_ceiling", "short_leg", "long_leg",
-                        // "gimbal_range", "no_return", "start_not_home", "viewpoint_missing"
-  std::string message;  // one line that names the waypoint/viewpoint and says what to do
-  int path_row = -1;
-  int viewpoint = -1;
-};
-
-struct MissionCheck {
-  std::string format;
-  int items = 0;        // items in the written file (mission items, or waypoints for WPML/KML)
-  int max_items = 0;
-  int waypoints = 0;
-  int photos = 0;
-  double length_m = 0.0;
-  double min_height_m = 0.0, max_height_m = 0.0;
-  std::vector<MissionIssue> warnings;
-};
-
-// Checks the mission against the limits; `items` is the count of the format about to be written.
-MissionCheck check_mission(const Mission& mission, const MissionLimits& limits, const std::string& format,
-                           int items, int max_items);
-
-// The check as JSON text (the summary written beside the mission file).
-std::string check_to_json(const std::vector<MissionCheck>& checks, const Mission& mission);
+// The viewpoints whose photo pitch lies outside [min, max] degrees (photos of the mission), by
+// viewpoints.csv row (or photo index for photos between viewpoints), for refusing a gimbal that
+// cannot take them.
+std::vector<std::string> photos_beyond_gimbal(const Mission& mission, double min_deg, double max_deg);
 
 }  // namespace fcplan::io

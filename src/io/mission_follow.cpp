@@ -1,0 +1,110 @@
+// The follow mode's mission: the waypoints of mission::follow_trajectory in flight-controller terms.
+#include <sstream>
+
+#include "fcplan/core/error.hpp"
+#include "fcplan/io/mission/mission.hpp"
+#include "mission_home.hpp"
+
+namespace fcplan::io {
+namespace {
+
+// photos.csv must describe this trajectory: each photo on it at its time.
+void check_on_trajectory(const PhotoRow& row, std::size_t k, const Trajectory& trajectory) {
+  constexpr double kOff = 0.25;  // m; trajectory.csv's rows lie on it to rounding
+  const Vec3 at = trajectory.sample(row.t_s).position;
+  const double off = (at - row.pose.position).norm();
+  if (off <= kOff) return;
+  std::ostringstream m;
+  m << "photos.csv row " << k + 2 << ": (" << row.pose.position.x() << ", " << row.pose.position.y() << ", "
+    << row.pose.position.z() << ") is " << off << " m from where the trajectory is at t = " << row.t_s
+    << " s; photos.csv and trajectory_pieces.json are not of one plan (re-plan, or export with --follow path)";
+  throw InputError(m.str());
+}
+
+}  // namespace
+
+std::vector<mission::Photo> follow_photos(const PlanFolder& plan, std::string& source) {
+  if (!plan.trajectory)
+    throw InputError("the plan folder has no trajectory_pieces.json: following the trajectory needs it; re-plan with "
+                     "`fcplan plan`, or export the stop-and-go mission with --follow path");
+  std::vector<mission::Photo> out;
+  if (plan.photos) {
+    source = "photos.csv";
+    for (std::size_t k = 0; k < plan.photos->size(); ++k) {
+      const PhotoRow& r = (*plan.photos)[k];
+      check_on_trajectory(r, k, *plan.trajectory);
+      out.push_back({r.t_s, r.pose, r.viewpoint});
+    }
+    return out;
+  }
+  source = "viewpoints";
+  std::vector<Vec3> positions;
+  std::vector<int> rows;
+  for (std::size_t r = 0; r < plan.path.size(); ++r) {
+    const int v = plan.path[r].viewpoint;
+    if (v < 0) continue;
+    if (v >= static_cast<int>(plan.viewpoints.size()))
+      throw InputError("path.csv row " + std::to_string(r + 1) + ": viewpoint " + std::to_string(v) +
+                       " but viewpoints.csv has " + std::to_string(plan.viewpoints.size()) +
+                       " rows; the two files are not from the same plan");
+    positions.push_back(plan.viewpoints[static_cast<std::size_t>(v)].pose.position);
+    rows.push_back(v);
+  }
+  const std::vector<double> times = mission::viewpoint_pass_times(*plan.trajectory, positions);
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    out.push_back({times[k], plan.viewpoints[static_cast<std::size_t>(rows[k])].pose, rows[k]});
+  return out;
+}
+
+Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& path,
+                             const std::vector<mission::Photo>& photos, const std::string& photos_from,
+                             const Georeference& georef, const MissionOptions& o) {
+  const auto& w = path.waypoints;
+  if (w.size() < 2) throw InputError("the trajectory has fewer than two waypoints to fly; check the plan folder");
+  Mission m = detail::start_mission(FlightMode::trajectory, w.front().position, w.back().position, georef, o);
+  m.photos = photos;
+  m.photos_from = photos_from;
+  m.photo_hold_s = 0.0;
+  m.trajectory_time_s = plan.trajectory ? std::optional<double>(plan.trajectory->duration_s()) : plan.execution_time_s;
+  m.follow = {path.tolerance_m, path.max_deviation_m, path.min_leg_clearance_m, path.samples, path.forced_legs,
+              path.clearance_checked};
+  const detail::WaypointMaker make(m, georef);
+
+  const std::size_t n = w.size();
+  // The start at (or right above) home is the takeoff's; the end at home is replaced by the hover
+  // above it (the takeoff reversed). A photo there keeps its waypoint.
+  const std::size_t first = m.starts_at_home && w.front().photo < 0 ? 1 : 0;
+  const bool hover_replaces_end = m.ends_at_home && !m.takeoff_to_start && w.back().photo < 0;
+  const std::size_t last = hover_replaces_end ? n - 2 : n - 1;
+  std::vector<bool> photographed(plan.viewpoints.size(), false);
+  for (std::size_t k = first; k <= last; ++k) {
+    const auto& f = w[k];
+    WaypointRole role = WaypointRole::pass_through;
+    if (f.photo >= 0) role = WaypointRole::photo;
+    else if (k == 0) role = WaypointRole::start;
+    else if (m.ends_at_home && k + 1 == n) role = WaypointRole::home_hover;
+    MissionWaypoint mw = make(role, Pose{f.position, f.pitch_rad, f.yaw_rad});
+    mw.t_s = f.t_s;
+    mw.speed_mps = f.speed_mps;
+    mw.corner_radius_m = f.corner_radius_m;
+    mw.ball_radius_m = f.ball_radius_m;
+    mw.photo = f.photo;
+    if (f.photo >= 0) {
+      mw.viewpoint = photos[static_cast<std::size_t>(f.photo)].viewpoint;
+      if (mw.viewpoint >= 0 && mw.viewpoint < static_cast<int>(photographed.size())) photographed[mw.viewpoint] = true;
+    }
+    m.waypoints.push_back(mw);
+  }
+  if (hover_replaces_end) {
+    MissionWaypoint hover = make.hover_above_home(Pose{w.back().position, w.back().pitch_rad, w.back().yaw_rad}, -1);
+    hover.t_s = w.back().t_s;
+    m.waypoints.push_back(hover);
+  }
+  m.speed_mps = w[first == 0 ? 0 : first - 1].speed_mps;  // the leg from the takeoff's top
+  if (photos_from == "viewpoints")
+    for (std::size_t v = 0; v < photographed.size(); ++v)
+      if (!photographed[v]) m.viewpoints_not_on_path.push_back(static_cast<int>(v));
+  return m;
+}
+
+}  // namespace fcplan::io
