@@ -311,6 +311,7 @@ io::Mission build(const ExportFlags& f, const io::PlanFolder& plan, const io::Ge
   const std::unique_ptr<Clearance> clearance = plan_clearance(f.dir, f.cloud, plan);
   mission::FollowConfig config;
   config.tolerance_m = f.follow_tolerance_m;
+  config.max_speed_mps = plan.v_max_mps.value_or(LimitsConfig{}.v_max_mps);
   config.max_corner_radius_m = f.acceptance_radius_m;
   config.photo_corner_radius_m = std::min(f.photo_radius_m, f.acceptance_radius_m);
   config.min_corner_radius_m = std::min(config.min_corner_radius_m, config.photo_corner_radius_m);

@@ -72,9 +72,12 @@ TEST(FollowReduction, StraightFlightNeedsItsTwoEnds) {
   ASSERT_EQ(f.waypoints.size(), 2u);
   EXPECT_LT(f.max_deviation_m, 1e-9);
   EXPECT_EQ(f.waypoints.front().corner_radius_m, 0.0);  // the ends are stops
-  // Its one leg cruises at the trajectory's top speed, 1.875 L / T for a minimum-jerk rest-to-rest
-  // piece, rounded to 0.2 m/s.
-  EXPECT_NEAR(f.waypoints.front().speed_mps, std::round(1.875 * 30.0 / 20.0 / 0.2) * 0.2, 1e-9);
+  // Its one leg cruises at the trajectory's top speed, 1.875 L / T = 2.8125 m/s for a minimum-jerk
+  // rest-to-rest piece, to the nearest 0.5 m/s, at most the given maximum.
+  EXPECT_NEAR(f.waypoints.front().speed_mps, 3.0, 1e-9);
+  FollowConfig capped;
+  capped.max_speed_mps = 2.0;
+  EXPECT_NEAR(mission::follow_trajectory(t, {}, free, capped).waypoints.front().speed_mps, 2.0, 1e-9);
   EXPECT_FALSE(f.clearance_checked);
 }
 

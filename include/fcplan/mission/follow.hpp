@@ -43,7 +43,9 @@ struct FollowConfig {
   double photo_corner_radius_m = 1.0;  // at a photo: the controller counts the point reached at most
                                        // this far ahead, so the photo is taken within it
   double min_corner_radius_m = 0.1;    // smallest one handed out (PX4 reads 0 as "use NAV_ACC_RAD")
-  double speed_step_mps = 0.2;         // leg speeds are rounded to a multiple of this
+  double speed_step_mps = 0.5;         // leg speeds are rounded to a multiple of this (each change of
+                                       // speed is a mission item: 0.5 m/s changes the estimate by < 1 %)
+  double max_speed_mps = std::numeric_limits<double>::infinity();  // and at most this (limits.v_max_mps)
 };
 
 struct FollowWaypoint {
@@ -52,7 +54,8 @@ struct FollowWaypoint {
   double yaw_rad = 0.0;          // the trajectory's (unwrapped) yaw here; the photo's at a photo
   double pitch_rad = 0.0;
   double speed_mps = 0.0;        // cruise speed of the leg from here to the next waypoint: the
-                                 // trajectory's fastest there, rounded to speed_step_mps (0 at the end)
+                                 // trajectory's fastest there, to the nearest speed_step_mps, at most
+                                 // max_speed_mps (0 at the end)
   double corner_radius_m = 0.0;  // how far ahead the controller may start turning (0 at the ends)
   double ball_radius_m = 0.0;    // the clear ball's radius alone, before the legs' share (for a
                                  // controller with one radius for all, which fits it to short legs itself)

@@ -1,0 +1,172 @@
+// Issue 26's targets on the three benchmark scenes with their presets, exported with
+// --origin 47.3977,8.5456,488: the missions read back into the plan frame (GeographicLib) keep
+// every leg at least the drone radius from the evaluation cloud, take a photo at each viewpoint
+// one for one, and in follow mode are estimated at most 1.10 x the trajectory's execution time
+// (takeoff and landing excluded) and at least 25 % shorter than the stop-and-go path's.
+// scripts/bench_export.py makes docs/benchmark.md's table of the same figures.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <tinyxml2.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fcplan/eval/evaluate.hpp"
+#include "fcplan/io/cloud_io.hpp"
+#include "fcplan/io/mission/georeference.hpp"
+#include "fcplan/io/mission/qgc_plan.hpp"
+#include "fcplan/io/plan_files.hpp"
+#include "fcplan/io/zip_archive.hpp"
+#include "test_support.hpp"
+
+namespace fcplan {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+const io::GeoPoint kOrigin{47.3977, 8.5456, 488.0};
+constexpr double kDroneRadius = 0.3;  // BENCHMARK.md
+
+int cli(const std::string& args) {
+  const int status = std::system((test::cli() + " -q " + args).c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return json::parse(in);
+}
+
+double param(const json& item, int i) { return item["params"][i].is_null() ? NAN : item["params"][i].get<double>(); }
+
+struct Flight {
+  std::vector<Vec3> polyline;  // from the takeoff's top, every waypoint, in the plan frame
+  std::vector<Vec3> photos;    // where each photo is taken
+};
+
+// The QGC plan (or its parts) back in the plan frame; a photo at the waypoint before its capture
+// (PX4) or, for ArduPilot, the one before the navigation item before it.
+Flight read_qgc(const fs::path& dir, bool ardupilot, const io::Georeference& geo) {
+  Flight f;
+  std::vector<fs::path> files;
+  if (fs::exists(dir / "mission.plan")) files.push_back(dir / "mission.plan");
+  for (int k = 1; fs::exists(dir / ("mission-part" + std::to_string(k) + ".plan")); ++k)
+    files.push_back(dir / ("mission-part" + std::to_string(k) + ".plan"));
+  EXPECT_FALSE(files.empty()) << dir;
+  std::vector<Vec3> navs;  // every navigation target, the takeoff's top first
+  for (const auto& file : files) {
+    const json plan = read_json(file);
+    const auto& home = plan["mission"]["plannedHomePosition"];
+    const double home_h = home[2].get<double>();
+    for (const auto& it : plan["mission"]["items"]) {
+      const int c = it["command"];
+      const auto at = [&] { return geo.to_local({param(it, 4), param(it, 5), home_h + param(it, 6)}); };
+      if (c == io::mav::NAV_TAKEOFF) {
+        navs.push_back(at());
+        f.polyline.push_back(navs.back());
+      } else if (c == io::mav::NAV_WAYPOINT) {
+        navs.push_back(at());
+        if ((f.polyline.back() - navs.back()).norm() > 1e-9) f.polyline.push_back(navs.back());
+      } else if (c == io::mav::NAV_LAND) {
+        navs.push_back(at());
+      } else if (c == io::mav::IMAGE_START_CAPTURE) {
+        EXPECT_GE(navs.size(), ardupilot ? 2u : 1u);
+        f.photos.push_back(navs[navs.size() - (ardupilot ? 2 : 1)]);
+      }
+    }
+  }
+  return f;
+}
+
+Flight read_wpml(const fs::path& kmz, double home_h, const io::Georeference& geo) {
+  Flight f;
+  const auto entries = io::read_zip(kmz);
+  tinyxml2::XMLDocument d;
+  EXPECT_EQ(d.Parse(entries.at(1).data.c_str()), tinyxml2::XML_SUCCESS);
+  const auto* folder = d.RootElement()->FirstChildElement("Document")->FirstChildElement("Folder");
+  for (const auto* pm = folder->FirstChildElement("Placemark"); pm; pm = pm->NextSiblingElement("Placemark")) {
+    std::stringstream c(pm->FirstChildElement("Point")->FirstChildElement("coordinates")->GetText());
+    double lon = 0, lat = 0;
+    char comma = 0;
+    c >> lon >> comma >> lat;
+    const Vec3 p = geo.to_local({lat, lon, home_h + std::stod(pm->FirstChildElement("wpml:executeHeight")->GetText())});
+    f.polyline.push_back(p);
+    for (const auto* g = pm->FirstChildElement("wpml:actionGroup"); g; g = g->NextSiblingElement("wpml:actionGroup"))
+      for (const auto* a = g->FirstChildElement("wpml:action"); a; a = a->NextSiblingElement("wpml:action"))
+        if (std::string(a->FirstChildElement("wpml:actionActuatorFunc")->GetText()) == "takePhoto") f.photos.push_back(p);
+  }
+  return f;
+}
+
+void expect_targets(const std::string& scene, const std::string& cloud_file, const std::string& preset) {
+  if (!test::require_shared("scenes/" + cloud_file)) return;
+  const fs::path dir = test::temp_dir("presets-" + scene), plan = dir / "plan";
+  const std::string cloud = (test::shared_dir() / "scenes" / cloud_file).string();
+  ASSERT_EQ(cli("plan " + cloud + " -c " + (test::source_dir() / "configs" / preset).string() + " --out " +
+                plan.string() + " --no-view"), 0);
+  const std::string origin = " --origin 47.3977,8.5456,488 --no-setpoints --cloud " + cloud;
+  for (const char* sub : {"ardupilot", "path", "path-wpml"}) fs::create_directories(dir / sub);
+  ASSERT_EQ(cli("export " + plan.string() + origin + " --format qgc,wpml"), 0);
+  ASSERT_EQ(cli("export " + plan.string() + origin + " --format qgc --autopilot ardupilot --out " +
+                (dir / "ardupilot" / "mission.plan").string()), 0);
+  ASSERT_EQ(cli("export " + plan.string() + origin + " --format qgc --follow path --out " + (dir / "path" / "mission.plan").string()), 0);
+  ASSERT_EQ(cli("export " + plan.string() + origin + " --format wpml --follow path --out " +
+                (dir / "path-wpml" / "mission.kmz").string()), 0);
+
+  const auto geo = io::Georeference::local_tangent(kOrigin, 90.0);
+  const auto eval_cloud = io::read_cloud(cloud).cloud;  // the evaluation cloud is the input cloud (BENCHMARK.md)
+  std::vector<Vec3> points = eval_cloud.points;
+  for (Vec3& p : points) p += eval_cloud.offset_m;
+  std::vector<Vec3> viewpoints;  // in flight order
+  const auto vrows = io::read_viewpoints_csv((plan / "viewpoints.csv").string());
+  for (const auto& w : io::read_path_csv((plan / "path.csv").string()))
+    if (w.viewpoint >= 0) viewpoints.push_back(vrows[static_cast<std::size_t>(w.viewpoint)].pose.position);
+
+  const json follow = read_json(plan / "mission_check.json");
+  const double home_h = follow["home"]["height_m"].get<double>();
+  const std::vector<std::pair<std::string, Flight>> flights = {
+      {"follow px4", read_qgc(plan, false, geo)},
+      {"follow ardupilot", read_qgc(dir / "ardupilot", true, geo)},
+      {"follow wpml", read_wpml(plan / "mission.kmz", home_h, geo)},
+      {"path px4", read_qgc(dir / "path", false, geo)},
+      {"path wpml", read_wpml(dir / "path-wpml" / "mission.kmz", home_h, geo)}};
+  for (const auto& [name, f] : flights) {
+    const auto c = eval::clearance(points, f.polyline, 0.02, kDroneRadius);
+    ASSERT_TRUE(c.min_m.has_value()) << scene << " " << name;
+    EXPECT_GE(*c.min_m, kDroneRadius) << scene << " " << name << ": a leg comes within the drone radius";
+    EXPECT_EQ(c.unsafe, 0) << scene << " " << name;
+    ASSERT_EQ(f.photos.size(), viewpoints.size()) << scene << " " << name;
+    for (std::size_t k = 0; k < viewpoints.size(); ++k)
+      EXPECT_LT((f.photos[k] - viewpoints[k]).norm(), 0.01) << scene << " " << name << " photo " << k;
+    std::printf("MissionPresets: %s %s: %zu waypoints, legs >= %.2f m from the evaluation cloud, %zu photos\n",
+                scene.c_str(), name.c_str(), f.polyline.size(), *c.min_m, f.photos.size());
+  }
+
+  const double trajectory = follow["trajectory_execution_time_s"].get<double>();
+  const auto estimate = [](const json& check, const std::string& format) {
+    for (const auto& e : check["exports"])
+      if (e["format"] == format) return e["estimated_flight_without_takeoff_landing_s"].get<double>();
+    ADD_FAILURE() << "no " << format << " export";
+    return 0.0;
+  };
+  const std::vector<std::tuple<std::string, double, double>> modes = {
+      {"px4", estimate(follow, "qgc"), estimate(read_json(dir / "path" / "mission_check.json"), "qgc")},
+      {"ardupilot", estimate(read_json(dir / "ardupilot" / "mission_check.json"), "qgc"),
+       estimate(read_json(dir / "path" / "mission_check.json"), "qgc")},
+      {"wpml", estimate(follow, "wpml"), estimate(read_json(dir / "path-wpml" / "mission_check.json"), "wpml")}};
+  for (const auto& [name, follow_s, path_s] : modes) {
+    EXPECT_LE(follow_s, 1.10 * trajectory) << scene << " " << name;
+    EXPECT_LE(follow_s, 0.75 * path_s) << scene << " " << name;
+    std::printf("MissionPresets: %s %s: trajectory %.1f s, follow %.1f s (%.3f x), path %.1f s (follow %.0f %% shorter)\n",
+                scene.c_str(), name.c_str(), trajectory, follow_s, follow_s / trajectory, path_s,
+                100.0 * (1.0 - follow_s / path_s));
+  }
+}
+
+TEST(MissionPresets, Pipe) { expect_targets("pipe", "pipe.pcd", "pipe.yaml"); }
+TEST(MissionPresets, Christ) { expect_targets("christ", "christ_full.pcd", "christ.yaml"); }
+TEST(MissionPresets, Mbs) { expect_targets("mbs", "mbs_full.pcd", "mbs.yaml"); }
+
+}  // namespace
+}  // namespace fcplan
