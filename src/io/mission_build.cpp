@@ -221,7 +221,8 @@ Mission build_mission(const PlanFolder& plan, const Georeference& georef, const 
 std::vector<std::string> photos_beyond_gimbal(const Mission& m, double min_deg, double max_deg) {
   std::vector<std::string> out;
   for (const auto& w : m.waypoints) {
-    if (w.photo < 0 || (w.gimbal_pitch_deg >= min_deg - 1e-9 && w.gimbal_pitch_deg <= max_deg + 1e-9)) continue;
+    if (w.photo < 0 || (w.gimbal_pitch_deg >= min_deg - kGimbalSlackDeg && w.gimbal_pitch_deg <= max_deg + kGimbalSlackDeg))
+      continue;
     std::ostringstream s;
     s.setf(std::ios::fixed);
     s.precision(1);

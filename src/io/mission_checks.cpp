@@ -76,7 +76,7 @@ void check_legs(const Mission& m, const MissionLimits& lim, MissionCheck& c) {
 
 void check_gimbal(const Mission& m, MissionCheck& c) {
   for (const auto& w : m.waypoints) {
-    if (w.photo < 0 || w.gimbal_pitch_deg == w.gimbal_command_deg) continue;
+    if (w.photo < 0 || std::abs(w.gimbal_pitch_deg - w.gimbal_command_deg) <= kGimbalSlackDeg) continue;
     const bool up = w.gimbal_pitch_deg > m.gimbal_pitch_max_deg;
     add(c, "gimbal_range", name_of(w) + ": planned gimbal pitch " + fixed(w.gimbal_pitch_deg) + " deg is " +
         (up ? "above" : "below") + " the gimbal's " + (up ? "maximum " : "minimum ") +

@@ -1,5 +1,7 @@
 #include "fcplan/io/mission/kml.hpp"
 
+#include <cmath>
+
 #include "fcplan/io/output_dir.hpp"
 #include "xml_writer.hpp"
 
@@ -64,7 +66,7 @@ std::string kml_document(const Mission& m, const KmlOptions& o) {
     x.open("Placemark");
     x.leaf("name", w.viewpoint >= 0 ? "viewpoint " + std::to_string(w.viewpoint) : "photo " + std::to_string(w.photo));
     x.leaf("description", "heading " + num(w.heading_deg, 1) + " deg, gimbal pitch " + num(w.gimbal_pitch_deg, 1) +
-                              " deg" + (w.gimbal_command_deg != w.gimbal_pitch_deg ? " (gimbal limit: " +
+                              " deg" + (std::abs(w.gimbal_command_deg - w.gimbal_pitch_deg) > kGimbalSlackDeg ? " (gimbal limit: " +
                               num(w.gimbal_command_deg, 1) + " deg)" : "") + ", " + num(w.height_m, 2) +
                               " m above home" + (w.path_row >= 0 ? ", path row " + std::to_string(w.path_row)
                                                                    : ", t = " + num(w.t_s, 1) + " s"));

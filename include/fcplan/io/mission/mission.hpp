@@ -148,7 +148,11 @@ Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& 
                              const std::vector<mission::Photo>& photos, const std::string& photos_from,
                              const Georeference& georef, const MissionOptions& options);
 
-// The viewpoints whose photo pitch lies outside [min, max] degrees (photos of the mission), by
+// A planned pitch this close beyond the gimbal's range is at its bound (the planner's own pitch
+// saturates there, to rounding), not clamped.
+inline constexpr double kGimbalSlackDeg = 0.01;
+
+// The viewpoints whose photo pitch lies outside [min, max] degrees (by more than kGimbalSlackDeg) (photos of the mission), by
 // viewpoints.csv row (or photo index for photos between viewpoints), for refusing a gimbal that
 // cannot take them.
 std::vector<std::string> photos_beyond_gimbal(const Mission& mission, double min_deg, double max_deg);
