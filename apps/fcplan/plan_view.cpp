@@ -36,6 +36,17 @@ json report_figures(const json& report) {
   return out;
 }
 
+json mission_figures(const json& check) {
+  json out = {{"mode", check.value("mode", "")}, {"exports", json::array()}};
+  if (!check.contains("exports") || !check["exports"].is_array()) return out;
+  for (const auto& e : check["exports"])
+    if (e.is_object() && e.contains("estimated_flight_s"))
+      out["exports"].push_back({{"format", e.value("format", "")},
+                                {"estimated_flight_s", e["estimated_flight_s"]},
+                                {"items", e.value("items", 0)}});
+  return out;
+}
+
 namespace {
 
 json read_json(const fs::path& path) {
@@ -105,6 +116,7 @@ PlanFolderView read_plan_folder(const fs::path& dir, std::string cloud_path, con
   if (fs::exists(dir / "report.json")) report = read_json(dir / "report.json");
   else missing("report.json");
   d.report = report_figures(report);
+  if (fs::exists(dir / "mission_check.json")) d.report["mission"] = mission_figures(read_json(dir / "mission_check.json"));
 
   const fs::path cloud_file = find_cloud(dir, std::move(cloud_path), report);
   io::CloudReadResult cloud = io::read_cloud(cloud_file.string());

@@ -17,6 +17,8 @@ void add_visibility(io::ViewData& data, const PlannerConfig& config);
 
 // The report's key figures for the side panel: counts, timings_ms and metrics of report.json.
 nlohmann::json report_figures(const nlohmann::json& report);
+// What `fcplan export` estimated (mission_check.json): per format, the mission's flight time.
+nlohmann::json mission_figures(const nlohmann::json& check);
 
 // The cloud the plan in `dir` was made for: `cloud` (a --cloud flag) when given, else the report's
 // input.cloud, looked up as given, then beside the plan folder (a relative path was relative to

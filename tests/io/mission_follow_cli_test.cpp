@@ -85,6 +85,12 @@ TEST(MissionFollowCli, DefaultFliesTheTrajectoryWithItsChecksAndEstimate) {
     EXPECT_TRUE(e["warnings"].empty()) << e["format"] << ": " << e["warnings"].dump();
   }
   EXPECT_NE(r.err.find("estimated flight"), std::string::npos) << r.err;
+  // `fcplan view` shows the estimates beside the trajectory's flight time.
+  ASSERT_EQ(std::system((test::cli() + " -q view " + dir.string() + " --cloud " + (dir / "cylinder.xyz").string()).c_str()), 0);
+  std::ifstream view_in(dir / "view.html");
+  std::stringstream view;
+  view << view_in.rdbuf();
+  EXPECT_NE(view.str().find("\"mission\":{\"exports\":[{\"estimated_flight_s\":"), std::string::npos);
   // The stop-and-go path of the same plan when asked for; the summary starts afresh for it.
   ASSERT_EQ(run_export(dir.string() + kOrigin + " --format qgc --follow path", dir).code, 0);
   const json path_check = read_json(dir / "mission_check.json");

@@ -40,6 +40,13 @@ export function fillFigures(report, fallback) {
     ['Viewpoints', fmt(c.viewpoints ?? fallback.viewpoints, 0)],
   ];
   if (num(m.unsafe_samples) && m.unsafe_samples > 0) rows.push(['Unsafe samples', fmt(m.unsafe_samples, 0)]);
+  // `fcplan export`'s estimate of the mission as flown, beside the trajectory's flight time.
+  const names = { qgc: 'QGC', wpml: 'DJI', kml: 'KML' };
+  let at = 4;  // after the flight time
+  for (const e of (report.mission && report.mission.exports) || []) {
+    if (e.format === 'kml') continue;
+    rows.splice(at++, 0, [`Mission, ${report.mission.mode} (${names[e.format] || e.format})`, fmt(e.estimated_flight_s, 0, 's')]);
+  }
   const dl = $('figures');
   dl.replaceChildren();
   for (const [name, value, big] of rows) {
