@@ -70,6 +70,18 @@ void heading_param(XmlWriter& x, const std::string& tag, double heading_deg) {
   x.close();
 }
 
+// An action group of waypoints [start, end], its actions to follow (close it after them).
+void open_action_group(XmlWriter& x, int group_id, int start, int end, const char* trigger) {
+  x.open("wpml:actionGroup");
+  x.leaf("wpml:actionGroupId", group_id);
+  x.leaf("wpml:actionGroupStartIndex", start);
+  x.leaf("wpml:actionGroupEndIndex", end);
+  x.leaf("wpml:actionGroupMode", "sequence");
+  x.open("wpml:actionTrigger");
+  x.leaf("wpml:actionTriggerType", trigger);
+  x.close();
+}
+
 void take_photo(XmlWriter& x, const MissionWaypoint& w, int action_id, const WpmlOptions& o) {
   x.open("wpml:action");
   x.leaf("wpml:actionId", action_id);
@@ -83,28 +95,14 @@ void take_photo(XmlWriter& x, const MissionWaypoint& w, int action_id, const Wpm
 
 // Follow mode: the photo on arrival, flying through.
 void photo_on_the_fly(XmlWriter& x, const MissionWaypoint& w, int index, int group_id, const WpmlOptions& o) {
-  x.open("wpml:actionGroup");
-  x.leaf("wpml:actionGroupId", group_id);
-  x.leaf("wpml:actionGroupStartIndex", index);
-  x.leaf("wpml:actionGroupEndIndex", index);
-  x.leaf("wpml:actionGroupMode", "sequence");
-  x.open("wpml:actionTrigger");
-  x.leaf("wpml:actionTriggerType", "reachPoint");
-  x.close();
+  open_action_group(x, group_id, index, index, "reachPoint");
   take_photo(x, w, 0, o);
   x.close();
 }
 
 // Follow mode: the gimbal turns evenly to the next waypoint's pitch along the leg from `index`.
 void gimbal_along_leg(XmlWriter& x, double pitch_deg, int index, int group_id, const WpmlOptions& o) {
-  x.open("wpml:actionGroup");
-  x.leaf("wpml:actionGroupId", group_id);
-  x.leaf("wpml:actionGroupStartIndex", index);
-  x.leaf("wpml:actionGroupEndIndex", index + 1);
-  x.leaf("wpml:actionGroupMode", "sequence");
-  x.open("wpml:actionTrigger");
-  x.leaf("wpml:actionTriggerType", "betweenAdjacentPoints");
-  x.close();
+  open_action_group(x, group_id, index, index + 1, "betweenAdjacentPoints");
   x.open("wpml:action");
   x.leaf("wpml:actionId", 0);
   x.leaf("wpml:actionActuatorFunc", "gimbalEvenlyRotate");
@@ -118,14 +116,7 @@ void gimbal_along_leg(XmlWriter& x, double pitch_deg, int index, int group_id, c
 
 // Path mode, on arrival at a viewpoint: turn the gimbal to the planned pitch, then take the photo.
 void photo_actions(XmlWriter& x, const MissionWaypoint& w, int index, int group_id, const WpmlOptions& o) {
-  x.open("wpml:actionGroup");
-  x.leaf("wpml:actionGroupId", group_id);
-  x.leaf("wpml:actionGroupStartIndex", index);
-  x.leaf("wpml:actionGroupEndIndex", index);
-  x.leaf("wpml:actionGroupMode", "sequence");
-  x.open("wpml:actionTrigger");
-  x.leaf("wpml:actionTriggerType", "reachPoint");
-  x.close();
+  open_action_group(x, group_id, index, index, "reachPoint");
   x.open("wpml:action");
   x.leaf("wpml:actionId", 0);
   x.leaf("wpml:actionActuatorFunc", "gimbalRotate");
