@@ -68,6 +68,7 @@ void check_inputs(const Trajectory& trajectory, const std::vector<Photo>& photos
                        "max_corner_radius_m");
   if (!(c.speed_step_mps > 0.0)) problems.push_back("follow speed_step_mps must be > 0 m/s");
   if (!(c.max_speed_mps > 0.0)) problems.push_back("follow max_speed_mps must be > 0 m/s");
+  if (!(c.speed_hysteresis_mps >= 0.0)) problems.push_back("follow speed_hysteresis_mps must be >= 0 m/s");
   if (!problems.empty()) throw ConfigError(problems);
   if (trajectory.empty()) throw InputError("the trajectory has no pieces: there is nothing to follow");
   for (std::size_t p = 0; p < photos.size(); ++p) {
@@ -275,7 +276,13 @@ FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Pho
     if (n + 1 < kept.size()) {
       double fastest = 0.0;
       for (std::size_t m = kept[n]; m <= kept[n + 1]; ++m) fastest = std::max(fastest, s.states[m].velocity.norm());
-      w.speed_mps = std::min(c.max_speed_mps, std::max(c.speed_step_mps, std::round(fastest / c.speed_step_mps) * c.speed_step_mps));
+      // The speed in force stays while it is within the hysteresis of this leg's: a leg whose
+      // fastest speed lies near a rounding boundary does not flip it back and forth.
+      const double in_force = n > 0 ? path.waypoints.back().speed_mps : -1.0;
+      w.speed_mps = std::abs(fastest - in_force) <= c.speed_hysteresis_mps
+                        ? in_force
+                        : std::min(c.max_speed_mps,
+                                   std::max(c.speed_step_mps, std::round(fastest / c.speed_step_mps) * c.speed_step_mps));
       path.max_deviation_m = std::max(path.max_deviation_m, reduction.deviation(kept[n], kept[n + 1]));
       path.min_leg_clearance_m = std::min(path.min_leg_clearance_m,
                                           clearance.segment_clearance(st.position, s.states[kept[n + 1]].position));

@@ -46,6 +46,8 @@ struct FollowConfig {
   double speed_step_mps = 0.5;         // leg speeds are rounded to a multiple of this (each change of
                                        // speed is a mission item: 0.5 m/s changes the estimate by < 1 %)
   double max_speed_mps = std::numeric_limits<double>::infinity();  // and at most this (limits.v_max_mps)
+  double speed_hysteresis_mps = 0.35;  // a leg keeps the speed before it while its own fastest is
+                                       // within this of it (fewer speed items again)
 };
 
 struct FollowWaypoint {
@@ -55,7 +57,7 @@ struct FollowWaypoint {
   double pitch_rad = 0.0;
   double speed_mps = 0.0;        // cruise speed of the leg from here to the next waypoint: the
                                  // trajectory's fastest there, to the nearest speed_step_mps, at most
-                                 // max_speed_mps (0 at the end)
+                                 // max_speed_mps, or the leg before's within speed_hysteresis_mps (0 at the end)
   double corner_radius_m = 0.0;  // how far ahead the controller may start turning (0 at the ends)
   double ball_radius_m = 0.0;    // the clear ball's radius alone, before the legs' share (for a
                                  // controller with one radius for all, which fits it to short legs itself)
