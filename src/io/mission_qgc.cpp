@@ -125,7 +125,20 @@ int next_photo(const Mission& m, int k) {
 
 class FollowItems {
  public:
-  FollowItems(const Mission& m, const QgcOptions& o) : m_(m), o_(o) {}
+  // The gimbal is commanded only towards a photo whose pitch differs from the one in force by
+  // kGimbalStepDeg or more: each command is an item, and at 8 m a degree moves the image centre by
+  // 14 cm.
+  FollowItems(const Mission& m, const QgcOptions& o) : m_(m), o_(o), pitch_(m.waypoints.size(), kNaN),
+                                                       turn_(m.waypoints.size(), false) {
+    double in_force = kNaN;
+    for (std::size_t j = 0; j < m.waypoints.size(); ++j) {
+      if (m.waypoints[j].photo < 0) continue;
+      const double want = m.waypoints[j].gimbal_command_deg;
+      turn_[j] = std::isnan(in_force) || std::abs(want - in_force) >= kGimbalStepDeg;
+      if (turn_[j]) in_force = want;
+      pitch_[j] = in_force;
+    }
+  }
 
   Units build() const {
     Units u;
@@ -148,7 +161,11 @@ class FollowItems {
   }
 
  private:
+  static constexpr double kGimbalStepDeg = 1.0;
   const MissionWaypoint& at(int k) const { return m_.waypoints[static_cast<std::size_t>(k)]; }
+  // The pitch the gimbal has at photo waypoint j, and whether it is turned for it.
+  double pitch_at(int j) const { return pitch_[static_cast<std::size_t>(j)]; }
+  bool turned_for(int j) const { return turn_[static_cast<std::size_t>(j)]; }
   double speed_from(int k) const { return k < 0 ? m_.speed_mps : at(k).speed_mps; }
   double radius(int k) const { return at(k).corner_radius_m > 0.0 ? at(k).corner_radius_m : kStopRadiusM; }
 
@@ -164,12 +181,13 @@ class FollowItems {
     const MissionWaypoint& p = at(next);
     const double t_from = k < 0 ? 0.0 : at(k).t_s;
     const double span = std::max(p.t_s - t_from, 1e-3);
+    const bool turn = all || turned_for(next);
     if (o_.autopilot == Autopilot::px4) {
-      const double rate = k < 0 ? kNaN : std::abs(p.gimbal_command_deg - at(k).gimbal_command_deg) / span;
-      out.push_back(gimbal_px4(p.gimbal_command_deg, rate));
+      const double change = k < 0 ? kNaN : std::abs(pitch_at(next) - pitch_at(k));
+      if (turn) out.push_back(gimbal_px4(pitch_at(next), change > 0.01 ? change / span : kNaN));
       return out;
     }
-    out.push_back(mount(p.gimbal_command_deg));
+    if (turn) out.push_back(mount(pitch_at(next)));
     // The heading turns by the planned yaw change (clockwise is a yaw decrease), at the rate that
     // ends it at the photo; from the takeoff, the shorter way at the rate limit.
     if (k < 0) {
@@ -206,6 +224,8 @@ class FollowItems {
 
   const Mission& m_;
   const QgcOptions& o_;
+  std::vector<double> pitch_;  // per waypoint: at a photo, the gimbal's pitch there
+  std::vector<bool> turn_;     // per waypoint: at a photo, whether the gimbal is turned for it
 };
 
 json to_json(const Items& items) {

@@ -18,6 +18,7 @@
 #include "fcplan/io/mission/qgc_plan.hpp"
 #include "fcplan/io/plan_files.hpp"
 #include "fcplan/io/zip_archive.hpp"
+#include "fcplan/scenes/synthetic.hpp"
 #include "test_support.hpp"
 
 namespace fcplan {
@@ -162,6 +163,32 @@ void expect_targets(const std::string& scene, const std::string& cloud_file, con
                 scene.c_str(), name.c_str(), trajectory, follow_s, follow_s / trajectory, path_s,
                 100.0 * (1.0 - follow_s / path_s));
   }
+}
+
+// Issue 26, item 6: a 108 m tower planned as a new user would (no preset: everything derived) exports
+// to PX4, the default autopilot, without clamping a photo and in one mission within PX4's 500 items.
+TEST(MissionPresets, TallTowerWithTheDefaultsFitsPx4) {
+  const fs::path dir = test::temp_dir("presets-tower"), plan = dir / "plan", cloud = dir / "tower.xyz";
+  scenes::SceneOptions o;
+  o.spacing_m = 0.4;
+  o.radius_m = 3.0;
+  o.length_m = 72.0;  // a mast 1.5 x as high: 108 m
+  {
+    std::ofstream out(cloud);
+    for (const Vec3& p : scenes::tower(o).points) out << p.x() << " " << p.y() << " " << p.z() << "\n";
+  }
+  ASSERT_EQ(cli("plan " + cloud.string() + " --out " + plan.string() + " --no-view"), 0);
+  ASSERT_EQ(cli("export " + plan.string() + " --origin 47.3977,8.5456,488 --no-setpoints --format qgc"), 0);
+  const json check = read_json(plan / "mission_check.json");
+  EXPECT_EQ(check["home"]["from"], "the ground below the start");  // the derived start floats above it
+  const auto& px4 = check["exports"][0];
+  EXPECT_EQ(px4["parts"], 1);
+  EXPECT_LE(px4["items"].get<int>(), 500);
+  for (const auto& w : px4["warnings"]) EXPECT_NE(w["code"], "gimbal_range") << w["message"];
+  EXPECT_TRUE(fs::exists(plan / "mission.plan"));
+  std::printf("MissionPresets: tower 108 m, derived defaults: %d PX4 items, %d photos, estimate %.1f s (trajectory %.1f s)\n",
+              px4["items"].get<int>(), px4["photos"].get<int>(), px4["estimated_flight_without_takeoff_landing_s"].get<double>(),
+              check["trajectory_execution_time_s"].get<double>());
 }
 
 TEST(MissionPresets, Pipe) { expect_targets("pipe", "pipe.pcd", "pipe.yaml"); }
