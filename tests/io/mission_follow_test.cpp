@@ -133,7 +133,9 @@ TEST(MissionFollow, Px4PlanParsesBackWithinOneCentimetre) {
     EXPECT_NEAR(param(items[i], 6), mw.local_m.z() - m.home_m.z(), 0.01) << w;  // height above home
     EXPECT_EQ(param(items[i], 0), 0.0);  // no hold
     EXPECT_GT(param(items[i], 1), 0.0);  // never 0: PX4 would take NAV_ACC_RAD
-    if (mw.corner_radius_m > 0) EXPECT_NEAR(param(items[i], 1), mw.corner_radius_m, 1e-12);
+    if (mw.corner_radius_m > 0) {
+      EXPECT_NEAR(param(items[i], 1), mw.corner_radius_m, 1e-12);
+    }
     EXPECT_NEAR(angle_diff(kGeo.yaw_rad(p, param(items[i], 3)), mw.yaw_rad), 0.0, 1e-6);
     // The speed in force on the leg to here is the trajectory's there.
     const double leg_speed = w == 0 ? m.speed_mps : m.waypoints[w - 1].speed_mps;
@@ -194,8 +196,9 @@ TEST(MissionFollow, ArduPilotShootsAndTurnsWhenItLeavesAWaypoint) {
       // ring's are all the same: no mount), and last the heading turn.
       std::size_t y = i + 1;
       while (items[y]["command"] == io::mav::DO_CHANGE_SPEED || items[y]["command"] == io::mav::DO_MOUNT_CONTROL) {
-        if (items[y]["command"] == io::mav::DO_MOUNT_CONTROL)
+        if (items[y]["command"] == io::mav::DO_MOUNT_CONTROL) {
           EXPECT_NEAR(param(items[y], 0), rad2deg(f.plan.viewpoints[photos].pose.pitch_rad), 1e-9);
+        }
         ++y;
       }
       ASSERT_EQ(items[y]["command"], io::mav::CONDITION_YAW) << i;
@@ -227,7 +230,9 @@ TEST(MissionFollow, SplitPlansContinueOneAnother) {
       EXPECT_TRUE(test::validate_qgc_plan(parts[p]).empty());
       EXPECT_LE(items.size(), 20u);
       EXPECT_EQ(items.front()["command"] == io::mav::NAV_TAKEOFF, p == 0);
-      if (p > 0) EXPECT_EQ(items.front()["command"], io::mav::DO_CHANGE_SPEED);  // the speed it continues at
+      if (p > 0) {
+        EXPECT_EQ(items.front()["command"], io::mav::DO_CHANGE_SPEED);  // the speed it continues at
+      }
       EXPECT_EQ(items.back()["command"] == io::mav::NAV_LAND, p + 1 == parts.size());
       for (const auto& it : items)
         if (it["command"] == io::mav::IMAGE_START_CAPTURE) captures.push_back(static_cast<int>(param(it, 3)));
@@ -271,7 +276,9 @@ TEST(MissionFollow, WpmlFliesThroughWithSpeedsAndTheGimbalTurningAlongTheLegs) {
     const Vec3 expect = i == 0 ? m.takeoff_top_m : m.waypoints[i - 1].local_m;
     EXPECT_LT((p - expect).norm(), 0.01) << i;
     const double speed = i == 0 ? m.speed_mps : m.waypoints[i - 1].speed_mps;
-    if (i + 1 < pms.size()) EXPECT_NEAR(number(pm, "wpml:waypointSpeed"), speed, 0.005) << i;
+    if (i + 1 < pms.size()) {
+      EXPECT_NEAR(number(pm, "wpml:waypointSpeed"), speed, 0.005) << i;
+    }
     const XMLElement* turn = pm->FirstChildElement("wpml:waypointTurnParam");
     const bool inner = i > 0 && i + 1 < pms.size();
     EXPECT_EQ(text(turn, "wpml:waypointTurnMode"),

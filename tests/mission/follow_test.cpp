@@ -99,7 +99,9 @@ TEST(FollowReduction, CircleNeedsAboutItsChordCountAndStaysWithinTheTolerance) {
     // Times increase, and each waypoint is where the trajectory is at its time.
     for (std::size_t k = 0; k < f.waypoints.size(); ++k) {
       EXPECT_LT((t.sample(f.waypoints[k].t_s).position - f.waypoints[k].position).norm(), 1e-9);
-      if (k > 0) EXPECT_GT(f.waypoints[k].t_s, f.waypoints[k - 1].t_s);
+      if (k > 0) {
+        EXPECT_GT(f.waypoints[k].t_s, f.waypoints[k - 1].t_s);
+      }
     }
   }
 }
