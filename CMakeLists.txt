@@ -46,10 +46,11 @@ if(FCPLAN_SANITIZE)
 endif()
 
 # ---- the library, one target per layer ----------------------------------------------------------
-# core <- geometry <- stages <- pipeline <- io. Each layer sees only its own headers and those of
-# the layers it links (a folder of links to include/fcplan/<dir> per layer, in the build tree), so
-# that an include against the layering fails to build. Source folders are globbed: adding a file to
-# a layer needs no edit here. Installed, the headers are one tree.
+# core <- geometry <- stages <- pipeline and mission; geometry <- render; io on all of them. Each
+# layer sees only its own headers and those of the layers it links (a folder of links to
+# include/fcplan/<dir> per layer, in the build tree), so that an include against the layering fails
+# to build. Source folders are globbed: adding a file to a layer needs no edit here. Installed, the
+# headers are one tree.
 set(FCPLAN_LAYERS)
 function(fcplan_layer layer)
   cmake_parse_arguments(L "" "" "DIRS;PUBLIC;PRIVATE" ${ARGN})
@@ -87,11 +88,14 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(fcplan_stages PRIVATE -fopenmp-simd)
 endif()
 fcplan_layer(pipeline DIRS pipeline PUBLIC fcplan_stages)
+# Flying the plan (issue 26): the trajectory as a mission's waypoints, their clearance, the vehicle
+# model that times a mission; the exporters in fcplan::io build on it.
+fcplan_layer(mission DIRS mission PUBLIC fcplan_stages)
 
 # fcplan::fcplan: the whole library without I/O (plan_scene and everything below it).
 add_library(fcplan INTERFACE)
 add_library(fcplan::fcplan ALIAS fcplan)
-target_link_libraries(fcplan INTERFACE fcplan_pipeline)
+target_link_libraries(fcplan INTERFACE fcplan_pipeline fcplan_mission)
 
 # ---- io: readers, writers, config files, plan folders, mission export ----------------------------
 find_package(yaml-cpp REQUIRED)
@@ -103,7 +107,7 @@ find_package(GeographicLib REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)  # KMZ (zip) mission files
 include(cmake/render.cmake)  # fcplan::render (Embree): the photos of `fcplan render`
-fcplan_layer(io DIRS io PUBLIC fcplan_pipeline fcplan_render nlohmann_json::nlohmann_json
+fcplan_layer(io DIRS io PUBLIC fcplan_pipeline fcplan_mission fcplan_render nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp liblzf::liblzf assimp::assimp ${GeographicLib_LIBRARIES} PkgConfig::MINIZIP PNG::PNG JPEG::JPEG)
 target_include_directories(fcplan_io PRIVATE ${GeographicLib_INCLUDE_DIRS})
 include(cmake/viewer.cmake)  # view.html's page template, bundled from viewer/ into fcplan_io

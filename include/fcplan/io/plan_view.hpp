@@ -17,6 +17,8 @@ void add_visibility(ViewData& data, const PlannerConfig& config);
 
 // The report's key figures for the side panel: counts, timings_ms and metrics of report.json.
 nlohmann::json report_figures(const nlohmann::json& report);
+// What `fcplan export` estimated (mission_check.json): per format, the mission's flight time.
+nlohmann::json mission_figures(const nlohmann::json& check);
 
 // A JSON file (report.json); InputError naming the path when it is missing or not JSON.
 nlohmann::json read_json(const std::filesystem::path& path);
