@@ -7,6 +7,7 @@
 
 #include "app.hpp"
 #include "commands.hpp"
+#include "fcplan/core/units.hpp"
 #include "fcplan/geometry/point_spacing.hpp"
 #include "fcplan/io/cloud_io.hpp"
 
@@ -29,10 +30,11 @@ std::string text(const Vec3& v, const char* sep = "  ") {
 
 int run(const InfoFlags& f) {
   const auto start = std::chrono::steady_clock::now();
-  const io::CloudReadResult r = io::read_cloud(f.cloud, f.read);
+  io::CloudReadResult r = io::read_cloud(f.cloud, f.read);
   const double read_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const Aabb box = bounds_of(r.cloud.points);
   const double spacing = median_spacing(r.cloud.points, 20000);
+  if (const auto problem = units_problem(box)) r.warnings.push_back(*problem + " (fcplan plan refuses it)");
   // Bounds are reported in the input frame (local + offset), as the file holds them.
   const Vec3 min = box.min + r.cloud.offset_m, max = box.max + r.cloud.offset_m;
   if (f.json) {

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "fcplan/core/error.hpp"
 #include "fcplan/io/output_dir.hpp"
 #include "fcplan/pipeline/plan_scene.hpp"
 
@@ -48,7 +49,13 @@ int run_and_write(const PlanRequest& rq) {
     spdlog::info("{}: {} points, planning", name, rq.cloud.points.size());
   };
   options.on_stage = [&](PipelineStage stage, const Plan& p) { log_stage(stage, p, rq.source.read_ms); };
-  const ScenePlan scene = plan_scene(rq.cloud, rq.config, options);
+  const ScenePlan scene = [&] {
+    try {
+      return plan_scene(rq.cloud, rq.config, options);
+    } catch (const InputError& e) {
+      throw InputError(name + ": " + e.what());  // the cloud itself is wrong (its units): name the file
+    }
+  }();
   if (scene.metrics) {
     const eval::Metrics& m = *scene.metrics;
     if (m.viewpoint_coverage) spdlog::info("viewpoint coverage {:.2f} %", *m.viewpoint_coverage);
@@ -57,6 +64,7 @@ int run_and_write(const PlanRequest& rq) {
                    m.path_length_m.value_or(0.0), m.execution_time_s.value_or(0.0));
   }
 
+  if (scene.shortfall) spdlog::warn("{}", scene.shortfall->text());
   const io::PlanFolderResult written = io::write_plan_folder(rq.out_dir, rq.cloud, scene, rq.source, folder);
   if (written.rejected) {
     for (const auto& v : written.violations) spdlog::error("trajectory check failed: {}", v);

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "cloud_parse.hpp"
+#include "fcplan/core/units.hpp"
 #include "fcplan/geometry/surface_sampling.hpp"
 #include "fcplan/io/cloud_io.hpp"
 
@@ -58,6 +59,12 @@ void check_options(const ReadOptions& o, const std::string& name) {
 
 // Mesh vertices become a surface cloud; names the file in sampling errors.
 std::vector<Vec3> sample_mesh(RawCloud& raw, const std::string& name, const ReadOptions& o, CloudReadResult& r) {
+  // A mesh in centimetres or millimetres is refused before sampling: at the spacing meant for
+  // metres it would make far too many points, and the limit's message would point at the spacing.
+  std::vector<Vec3> vertices;
+  for (const Vec3& p : raw.points)
+    if (p.allFinite()) vertices.push_back(p);
+  if (const auto problem = units_problem(bounds_of(vertices))) throw InputError(name + ": " + *problem);
   TriangleMesh mesh{std::move(raw.points), std::move(raw.triangles)};
   SurfaceSamples s;
   try {
@@ -78,8 +85,11 @@ std::vector<Vec3> sample_mesh(RawCloud& raw, const std::string& name, const Read
 
 constexpr double kFarthestCoordinateM = 1e8;
 
+// A cloud too large for a structure in metres (units_problem) is refused by plan_scene, which
+// names it; what is only doubtful is a warning here.
 void unit_warnings(const Aabb& box, CloudReadResult& r) {
   const double largest = box.extent().maxCoeff();
+  if (units_problem(box)) return;
   if (largest > 2000.0)
     r.warnings.push_back("the cloud spans " + number(largest) + " m (more than 2 km): is the file in millimetres or "
                          "centimetres? use --scale 0.001 or --scale 0.01");

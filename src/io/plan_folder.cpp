@@ -109,6 +109,13 @@ json plan_report(const ScenePlan& s, std::size_t points, const PlanSource& sourc
                       {"waypoints", plan.path().waypoints.size()}};
   report["viewpoint_steps"] = viewpoint_steps_json(vr);
   report["unseen"] = {{"occluded", vr.unseen_occluded}, {"gimbal", vr.unseen_gimbal}, {"internal", vr.unseen_internal}};
+  if (const auto& f = s.shortfall)
+    report["coverage_shortfall"] = {{"coverage_pct", f->coverage_pct}, {"target_pct", f->target_pct},
+                                    {"unseen_shares", {{"internal", f->internal_share}, {"gimbal", f->gimbal_share},
+                                                       {"occluded", f->occluded_share}}},
+                                    {"fixes", f->fixes}, {"message", f->text()}};
+  else
+    report["coverage_shortfall"] = nullptr;
   const auto& pt = plan.planning.timing;
   report["timings_ms"] = {{"read", source.read_ms},
                           {"decomposition", plan.decomposition.time_ms},

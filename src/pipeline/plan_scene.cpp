@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "fcplan/core/error.hpp"
+#include "fcplan/core/units.hpp"
 #include "fcplan/geometry/point_spacing.hpp"
 
 namespace fcplan {
@@ -53,6 +54,7 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
   ScenePlan s;
   s.frame.offset_m = cloud.offset_m;
   s.bounds = bounds_of(cloud.points);
+  if (const auto problem = units_problem(s.bounds)) throw InputError(*problem);
   s.spacing_m = median_spacing(cloud.points, 20000);
   s.local_config = s.frame.to_local(config);
   s.derived = fit_defaults_to_scene(s.local_config, s.bounds, s.spacing_m, s.frame);
@@ -73,6 +75,10 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
     s.metrics = eval::evaluate(pts, trajectory_poses(s.plan), viewpoint_poses(s.plan), EvalStageConfig(s.local_config));
     s.eval_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
+  const ViewpointResult& vr = s.plan.viewpoints;
+  const double stage_pct = vr.total_points ? 100.0 * static_cast<double>(vr.covered_points) / static_cast<double>(vr.total_points) : 0.0;
+  const double coverage_pct = s.metrics && s.metrics->viewpoint_coverage ? *s.metrics->viewpoint_coverage : stage_pct;
+  s.shortfall = coverage_shortfall(coverage_pct, vr, s.config);
   return s;
 }
 

@@ -110,7 +110,7 @@ INSTANTIATE_TEST_SUITE_P(
         Row{"flat_plane", plane, "", 0, ""},
         Row{"two_structures_far_apart", two_apart, "", 0, ""},
         Row{"georeferenced", [] { return cylinder(Vec3(500000.0, 4000000.0, 0.0)); }, "", 0, ""},
-        Row{"millimetres", [] { return cylinder(Vec3::Zero(), 1000.0); }, "", 3, "--scale 0.001"},
+        Row{"millimetres", [] { return cylinder(Vec3::Zero(), 1000.0); }, "", 2, "--scale 0.001 makes it"},
         Row{"start_inside", [] { return cylinder(); }, "--set scene.start_m=[0,0,8]", 3, "scene.start_m"},
         Row{"start_on_the_surface", [] { return cylinder(); }, "--set scene.start_m=[1.5,0,8]", 3, "scene.start_m"},
         Row{"negative_fov", [] { return cylinder(); }, "--set camera.hfov_deg=-5", 2, "camera.hfov_deg"},

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "fcplan/core/units.hpp"
 #include "fcplan/io/cloud_io.hpp"
 #include "test_support.hpp"
 
@@ -54,11 +55,17 @@ TEST(LocalFrame, SmallCloudsKeepTheirFrame) {
   EXPECT_EQ(r.cloud.points[1], Vec3(9000, -9000, 4));
 }
 
+// A structure in millimetres reads (plan_scene refuses it, naming the scale: units_problem);
+// one only doubtful, a 3 km cloud, is a warning of the reader's.
 TEST(Scale, MultipliesCoordinatesAndSilencesTheUnitWarning) {
   const std::string mm = "0 0 0\n20000 5000 30000\n";  // a 30 m structure in millimetres
   const auto raw = io::read_cloud_from_memory(mm, "mm.xyz");
-  EXPECT_TRUE(has_warning(raw, "millimetres")) << "expected a unit warning";
-  EXPECT_TRUE(has_warning(raw, "--scale 0.001"));
+  const auto problem = units_problem(bounds_of(raw.cloud.points));
+  ASSERT_TRUE(problem);
+  EXPECT_NE(problem->find("--scale 0.001 makes it 20 x 5 x 30 m"), std::string::npos) << *problem;
+  EXPECT_TRUE(raw.warnings.empty()) << "the refusal is plan_scene's, not a second warning";
+  const auto bridge = io::read_cloud_from_memory("0 0 0\n3000 20 50\n", "bridge.xyz");
+  EXPECT_TRUE(has_warning(bridge, "--scale 0.001"));
   io::ReadOptions o;
   o.scale = 0.001;
   const auto r = io::read_cloud_from_memory(mm, "mm.xyz", io::CloudFormat::automatic, o);

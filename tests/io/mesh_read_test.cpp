@@ -120,5 +120,26 @@ TEST(MeshReader, ColladaNodeTransformIsApplied) {
   }
 }
 
+// A building mesh in millimetres (38,000 "m" tall) is refused before it is sampled, with the
+// scale that makes it a building; read with that scale, it samples.
+TEST(MeshReader, AMeshInMillimetresIsRefusedWithItsScale) {
+  std::string obj = "v 0 0 0\nv 20000 0 0\nv 20000 20000 0\nv 0 20000 0\n"
+                    "v 0 0 38000\nv 20000 0 38000\nv 20000 20000 38000\nv 0 20000 38000\n";
+  obj += "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  try {
+    io::read_cloud_from_memory(obj, "tower.obj");
+    FAIL() << "a 38 km tower was read";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("tower.obj: ", 0), 0u) << m;
+    EXPECT_NE(m.find("--scale 0.001 makes it 20 x 20 x 38 m"), std::string::npos) << m;
+    EXPECT_EQ(m.find("mesh-spacing"), std::string::npos) << m;
+  }
+  io::ReadOptions o;
+  o.scale = 0.001;
+  const auto r = io::read_cloud_from_memory(obj, "tower.obj", io::CloudFormat::automatic, o);
+  EXPECT_NEAR(bounds_of(r.cloud.points).extent().z(), 38.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace fcplan

@@ -113,5 +113,23 @@ TEST(PlanScene, AFarStartIsRefusedBeforeTheStages) {
   EXPECT_THROW(plan_scene(SurfaceCloud{}, PlannerConfig{}), PlanningError);
 }
 
+// A cloud in centimetres is refused by the library itself (Python and the command line alike),
+// before any stage runs.
+TEST(PlanScene, ACloudInCentimetresIsRefusedBeforeTheStages) {
+  SurfaceCloud cloud;
+  cloud.points = scenes::cylinder().points;
+  for (Vec3& p : cloud.points) p *= 100.0;
+  bool started = false;
+  SceneOptions options;
+  options.on_setup = [&](const ScenePlan&) { started = true; };
+  try {
+    plan_scene(cloud, PlannerConfig{}, options);
+    FAIL() << "a cloud in centimetres was planned";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--scale 0.01"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(started);
+}
+
 }  // namespace
 }  // namespace fcplan

@@ -4,7 +4,8 @@
 //   2. moves the config into the cloud's local frame (frame.hpp);
 //   3. derives each value the user left unset from the cloud (scene_defaults.hpp) and reports it;
 //   4. refuses hopeless settings before any stage runs (a start kilometres from the structure);
-//   5. runs the pipeline (pipeline.hpp) and, unless told not to, evaluates the plan.
+//   5. runs the pipeline (pipeline.hpp) and, unless told not to, evaluates the plan;
+//   6. says when the viewpoints fall short of their coverage target, and why (coverage_shortfall.hpp).
 // Values in, a ScenePlan out; no I/O.
 #pragma once
 
@@ -15,6 +16,7 @@
 #include "fcplan/core/config.hpp"
 #include "fcplan/core/types.hpp"
 #include "fcplan/eval/evaluate.hpp"
+#include "fcplan/pipeline/coverage_shortfall.hpp"
 #include "fcplan/pipeline/frame.hpp"
 #include "fcplan/pipeline/pipeline.hpp"
 #include "fcplan/pipeline/scene_defaults.hpp"
@@ -44,6 +46,9 @@ struct ScenePlan {
   std::optional<eval::Metrics> metrics;  // unless SceneOptions::evaluate is false
   std::size_t eval_points = 0;        // points of the evaluation cloud
   double eval_ms = 0.0;
+  // Set when viewpoint coverage falls more than a point short of viewpoints.coverage_target: the
+  // front ends warn with its text (the folder is still written).
+  std::optional<CoverageShortfall> shortfall;
 };
 
 // Throws ConfigError (bad or hopeless settings), PlanningError (a cloud or scene the stages cannot
