@@ -163,8 +163,11 @@ std::unique_ptr<PyPlan> plan(const Array& points, const py::object& config, bool
     options.eval_cloud = io::cloud_from_points(points_of(eval_points.cast<Array>(), "eval_points"), "eval_points").cloud;
     out->source.eval_path = "eval_points";
   }
-  py::gil_scoped_release release;
-  out->scene = plan_scene(out->cloud, c, options);
+  {
+    py::gil_scoped_release release;
+    out->scene = plan_scene(out->cloud, c, options);
+  }
+  if (out->scene.shortfall) PyErr_WarnEx(PyExc_UserWarning, out->scene.shortfall->text().c_str(), 1);
   return out;
 }
 

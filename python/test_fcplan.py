@@ -94,6 +94,21 @@ class Errors(unittest.TestCase):
         self.assertIn("viewpoints.advanced.greedy_tolerance", str(e.exception))
 
 
+class Warnings(unittest.TestCase):
+    def test_a_cloud_in_centimetres_is_refused_with_its_scale(self):
+        with self.assertRaises(ValueError) as e:
+            fcplan.plan(100.0 * cylinder())
+        self.assertIn("--scale 0.01 makes it 4 x 4 x 12 m", str(e.exception))
+
+    def test_a_plan_short_of_its_target_warns_why(self):
+        # The ground at the cylinder's top: no viewpoint may be below it.
+        config = {"scene": {"has_ground": True, "ground_z_m": 11.0, "start_m": [8.0, 0.0, 14.0]}}
+        with self.assertWarns(UserWarning) as w:
+            plan = fcplan.plan(cylinder(), config, trajectory=False, evaluate=False)
+        self.assertIn("is below its target 99.5 %", str(w.warning))
+        self.assertEqual(plan.report["coverage_shortfall"]["message"], str(w.warning))
+
+
 class Evaluate(unittest.TestCase):
     def test_the_plans_own_figures(self):
         points = cylinder()
