@@ -172,8 +172,90 @@ SyntheticScene tower(const SceneOptions& o) {
   return s;
 }
 
+namespace {
+
+bool in_closed_box(const Vec3& p, const Box& b) {
+  constexpr double tol = 1e-6;
+  return (p.array() >= b.min.array() - tol).all() && (p.array() <= b.max.array() + tol).all();
+}
+
+// The surfaces of solid boxes joined into one solid: a face point on or inside another box is not
+// on the union's surface (a pier's top under the girder, the girder's top under the deck).
+void add_solid_union(const std::vector<Box>& solids, double spacing, std::vector<Vec3>& out) {
+  for (std::size_t k = 0; k < solids.size(); ++k) {
+    std::vector<Vec3> part;
+    add_box_surface(solids[k], spacing, part);
+    for (const Vec3& p : part) {
+      bool hidden = false;
+      for (std::size_t o = 0; o < solids.size() && !hidden; ++o) hidden = o != k && in_closed_box(p, solids[o]);
+      if (!hidden) out.push_back(p);
+    }
+  }
+}
+
+}  // namespace
+
+SyntheticScene box_girder(const SceneOptions& o) {
+  SyntheticScene s;
+  s.name = "box_girder";
+  const double L = o.length_m;
+  const Box deck{Vec3(-L, -3.0, 8.0), Vec3(L, 3.0, 8.5), true};
+  const Box girder{Vec3(-L + 1.0, -1.5, 6.0), Vec3(L - 1.0, 1.5, 8.0), true};
+  const Box pier_a{Vec3(-L / 2 - 0.75, -0.75, 0.0), Vec3(-L / 2 + 0.75, 0.75, 6.0)};
+  const Box pier_b{Vec3(L / 2 - 0.75, -0.75, 0.0), Vec3(L / 2 + 0.75, 0.75, 6.0)};
+  s.boxes = {deck, girder, pier_a, pier_b};
+  add_solid_union(s.boxes, o.spacing_m, s.points);
+  // The girder is a closed box with 0.6 m walls (thicker than the metric's unoccluding block
+  // around a point): a scan of its model holds its inner faces too, facing space no drone reaches.
+  add_box_surface({Vec3(-L + 1.6, -0.9, 6.6), Vec3(L - 1.6, 0.9, 7.4), true}, o.spacing_m, s.points);
+  s.has_ground = true;
+  s.ground_z_m = 0.0;
+  s.start_m = Vec3(0, -13.0, 2.0);
+  return s;
+}
+
+SyntheticScene canopy(const SceneOptions& o) {
+  SyntheticScene s;
+  s.name = "canopy";
+  const double L = o.length_m;
+  // A roof 40 m by 25 m and 0.4 m thick, its underside 3.6 m above the ground: seen only from
+  // under it, closer than 3.6 m less the ground's safe height, where a scene this size puts its
+  // viewpoints farther out.
+  const Box roof{Vec3(-1.25 * L, -0.8 * L, 3.6), Vec3(1.25 * L, 0.8 * L, 4.0), true};
+  s.boxes = {roof};
+  add_box_surface(roof, o.spacing_m, s.points);
+  for (double x : {-L, -L / 3, L / 3, L})
+    for (double y : {-0.6 * L, 0.0, 0.6 * L}) s.tubes.push_back({Vec3(x, y, 0.0), Vec3(x, y, 3.6), 0.2, false, false});
+  for (const Vec3& p : sample_tubes(s.tubes, o.spacing_m)) s.points.push_back(p);
+  s.has_ground = true;
+  s.ground_z_m = 0.0;
+  s.start_m = Vec3(0, -(0.8 * L + 10.0), 2.0);
+  return s;
+}
+
+SyntheticScene lattice_tower(const SceneOptions& o) {
+  SyntheticScene s;
+  s.name = "lattice_tower";
+  const double H = 1.25 * o.length_m, half = 1.5, bay = 2.5;
+  const Vec3 corner[4] = {Vec3(-half, -half, 0), Vec3(half, -half, 0), Vec3(half, half, 0), Vec3(-half, half, 0)};
+  const Vec3 up(0, 0, 1);
+  for (const Vec3& c : corner) s.tubes.push_back({c, c + H * up, 0.12});
+  // Each bay: a horizontal member on every side at its top and a diagonal across every side.
+  for (double z = 0.0; z + bay <= H + 1e-9; z += bay)
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 a = corner[k], b = corner[(k + 1) % 4];
+      s.tubes.push_back({a + (z + bay) * up, b + (z + bay) * up, 0.06});
+      s.tubes.push_back({a + z * up, b + (z + bay) * up, 0.06});
+    }
+  s.points = sample_tubes(s.tubes, std::min(o.spacing_m, 0.1));
+  s.has_ground = true;
+  s.ground_z_m = 0.0;
+  s.start_m = Vec3(0, -(half + 10.0), 2.0);
+  return s;
+}
+
 std::vector<std::string> scene_names() {
-  return {"cylinder", "t_junction", "cross", "l_bend", "box_building", "tower"};
+  return {"cylinder", "t_junction", "cross", "l_bend", "box_building", "tower", "box_girder", "canopy", "lattice_tower"};
 }
 
 SyntheticScene make_scene(const std::string& name, const SceneOptions& o) {
@@ -183,6 +265,9 @@ SyntheticScene make_scene(const std::string& name, const SceneOptions& o) {
   if (name == "l_bend") return l_bend(o);
   if (name == "box_building") return box_building(o);
   if (name == "tower") return tower(o);
+  if (name == "box_girder") return box_girder(o);
+  if (name == "canopy") return canopy(o);
+  if (name == "lattice_tower") return lattice_tower(o);
   std::string valid;
   for (const auto& n : scene_names()) valid += (valid.empty() ? "" : ", ") + n;
   throw InputError("unknown synthetic scene \"" + name + "\"; choose one of: " + valid);

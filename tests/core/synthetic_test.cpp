@@ -23,7 +23,10 @@ TEST(Synthetic, EverySceneIsDeterministicAndNonEmpty) {
     ASSERT_GT(a.points.size(), 500u) << name;
     ASSERT_EQ(a.points.size(), b.points.size());
     for (std::size_t i = 0; i < a.points.size(); ++i) ASSERT_EQ(a.points[i], b.points[i]);
-    EXPECT_GT(a.expected_branches, 0);
+    EXPECT_GE(a.expected_branches, 0);
+  }
+  for (const char* name : {"cylinder", "t_junction", "cross", "l_bend", "box_building", "tower"}) {
+    EXPECT_GT(scenes::make_scene(name).expected_branches, 0) << name;
   }
   EXPECT_THROW(scenes::make_scene("teapot"), InputError);
 }

@@ -84,5 +84,24 @@ TEST(CoverageShortfall, APlanUnderItsTargetReportsIt) {
   EXPECT_TRUE(has(buried.shortfall->fixes.front(), "scene.has_ground: false")) << buried.shortfall->text();
 }
 
+// The users' structures of `fcplan demo --scene`, planned as the demo plans them.
+ScenePlan plan_demo_scene(const scenes::SyntheticScene& scene) {
+  SurfaceCloud cloud;
+  cloud.points = scene.points;
+  PlannerConfig config;
+  config.scene.start_m = scene.start_m;
+  config.scene.has_ground = scene.has_ground;
+  config.scene.ground_z_m = scene.ground_z_m;
+  SceneOptions options;
+  options.trajectory = false;
+  return plan_scene(cloud, config, options);
+}
+
+// A truss of thin members is covered to its target; nothing to warn about.
+TEST(CoverageShortfall, TheLatticeTowerReachesItsTarget) {
+  const ScenePlan plan = plan_demo_scene(scenes::lattice_tower());
+  EXPECT_FALSE(plan.shortfall) << plan.shortfall->text();
+}
+
 }  // namespace
 }  // namespace fcplan

@@ -27,7 +27,7 @@ struct SyntheticScene {
   std::vector<Vec3> points;
   std::vector<Tube> tubes;             // the parts, for tests (a tube's axis is its skeleton)
   std::vector<Box> boxes;
-  int expected_branches = 0;           // the paper's decomposition of this shape
+  int expected_branches = 0;           // the paper's decomposition of this shape (0: none known)
   bool has_ground = false;
   double ground_z_m = 0.0;
   Vec3 start_m = Vec3::Zero();          // a start position outside the structure
@@ -52,8 +52,18 @@ SyntheticScene box_building(const SceneOptions& o = {});
 // A vertical tower with two horizontal arms near its top.
 SyntheticScene tower(const SceneOptions& o = {});
 
+// Users' structures, where some of the surface cannot be seen as a naive plan expects
+// (expected_branches 0: no one decomposition is known for them):
+// A bridge deck on two piers, with a closed box girder under it whose inner faces are in the cloud.
+SyntheticScene box_girder(const SceneOptions& o = {});
+// A roof 40 m by 25 m on twelve thin columns, open at the sides; its underside is 3.6 m above the ground.
+SyntheticScene canopy(const SceneOptions& o = {});
+// A square lattice tower: four legs and, in 2.5 m bays, horizontal and diagonal members (thin tubes).
+SyntheticScene lattice_tower(const SceneOptions& o = {});
+
 // The scene names above, and the scene by name ("cylinder", "t_junction", "cross", "l_bend",
-// "box_building", "tower"); throws fcplan::InputError for an unknown name, listing the valid ones.
+// "box_building", "tower", "box_girder", "canopy", "lattice_tower"); throws fcplan::InputError for
+// an unknown name, listing the valid ones.
 std::vector<std::string> scene_names();
 SyntheticScene make_scene(const std::string& name, const SceneOptions& o = {});
 
