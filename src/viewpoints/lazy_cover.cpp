@@ -5,48 +5,21 @@
 #include <tbb/partitioner.h>
 
 #include <algorithm>
-#include <limits>
 
 namespace fcplan {
 
 LazyCover::LazyCover(const VisibilityModel& visibility, double tolerance, int batch, bool stop_early)
-    : visibility_(visibility), units_(visibility.units()), live_(visibility), tolerance_(std::clamp(tolerance, 0.0, 0.5)),
-      batch_(std::max(1, batch)), stop_early_(stop_early) {
-  credit_before_.push_back(0);
+    : visibility_(visibility), units_(visibility.units()), live_(visibility.units()),
+      tolerance_(std::clamp(tolerance, 0.0, 0.5)), batch_(std::max(1, batch)), stop_early_(stop_early) {
+  first_word_.push_back(0);
 }
 
-std::uint64_t LazyCover::gain(int i) const {
-  const std::vector<char>& covered = live_.removed();
-  std::uint64_t g = 0;
-  for (std::uint32_t u : pool_[i].seen)
-    if (!covered[u]) g += units_.weight(u);
-  return g;
-}
+std::uint64_t LazyCover::gain(int i) const { return live_.points(words_begin(i), words_end(i), false); }
 
-std::uint64_t LazyCover::refreshed_bound(int i) const {
-  const Candidate& c = pool_[i];
-  const CameraFrame f = CameraFrame::of(c.pose.pitch_rad, c.pose.yaw_rad);
-  const Aabb box = visibility_.frustum_box(f, c.pose.position);
-  auto overlaps = [&](const Aabb& b) {
-    return !((b.min.array() > box.max.array()).any() || (b.max.array() < box.min.array()).any());
-  };
-  // Testing the credits of the picks whose boxes meet the frustum's costs about as much per unit
-  // as a recount does per unit in view: recount when they hold more.
-  std::size_t to_test = 0;
-  for (std::size_t p = stamp_[i]; p < picks_.size(); ++p)
-    if (overlaps(credit_box_[p])) to_test += credited_[p].size();
-  constexpr std::size_t kRecountAbove = 1000;
-  if (to_test > kRecountAbove) return visibility_.frustum_weight(c.pose, live_);
-  const FrustumTest test(visibility_.camera(), f, c.pose.position);
-  std::uint64_t bound = key_[i];
-  for (std::size_t p = stamp_[i]; p < picks_.size(); ++p)
-    if (overlaps(credit_box_[p])) bound -= credit_points_.weight_in_view(test, credit_before_[p], credit_before_[p + 1]);
-  return bound;
-}
+std::uint64_t LazyCover::bound(int i) const { return live_.points(words_begin(i), words_end(i), true); }
 
 void LazyCover::push(int i, std::uint64_t value) {
   stamp_[i] = picks_.size();
-  key_[i] = value;
   if (value > 0) heap_.push({value, i});
 }
 
@@ -54,120 +27,117 @@ void LazyCover::add(const std::vector<Pose>& poses, const std::vector<int>& subs
   const std::size_t first = pool_.size();
   for (std::size_t k = 0; k < poses.size(); ++k) pool_.push_back({poses[k], subspaces[k], {}});
   state_.resize(pool_.size(), kBounded);
-  pending_.resize(pool_.size());
   stamp_.resize(pool_.size(), 0);
-  key_.resize(pool_.size(), 0);
   picked_.resize(pool_.size(), 0);
-  std::vector<std::uint64_t> bound(poses.size());
-  tbb::parallel_for(std::size_t{0}, poses.size(),
-                    [&](std::size_t k) { bound[k] = visibility_.frustum_weight(poses[k], live_); });
-  for (std::size_t k = 0; k < poses.size(); ++k) push(static_cast<int>(first + k), bound[k]);
+  // Each pose's words in a slot of its own, joined in pose order: the same words for any thread count.
+  std::vector<std::vector<ViewWord>> found(poses.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, poses.size(), 16), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) visibility_.in_view_words(poses[k], live_, found[k]);
+  });
+  std::size_t total = words_.size();
+  for (const auto& f : found) total += f.size();
+  words_.reserve(total);
+  for (const auto& f : found) {
+    words_.insert(words_.end(), f.begin(), f.end());
+    first_word_.push_back(words_.size());
+  }
+  for (std::size_t k = 0; k < poses.size(); ++k) push(static_cast<int>(first + k), bound(static_cast<int>(first + k)));
 }
 
 void LazyCover::pick(int i) {
   picked_[i] = 1;
   evaluations_at_pick_ = evaluations_;
-  UnitSet credit;  // its units still uncovered (a set: each once)
-  for (std::uint32_t u : pool_[i].seen)
-    if (!live_.removed()[u]) {
-      covered_points_ += units_.weight(u);
-      credit.push_back(u);
-    }
-  picks_.push_back(i);
-  gains_.push_back(0);
-  Aabb box{Vec3::Constant(std::numeric_limits<double>::infinity()), Vec3::Constant(-std::numeric_limits<double>::infinity())};
-  for (std::uint32_t u : credit) {
-    gains_.back() += units_.weight(u);
-    const Vec3& p = visibility_.rep_point(u);
-    credit_points_.push_back(p, units_.weight(u));
-    box.min = box.min.cwiseMin(p);
-    box.max = box.max.cwiseMax(p);
+  UnitSet credit;  // its units still uncovered, ascending
+  UnitSet& seen = pool_[i].seen;
+  for (const ViewWord* v = words_begin(i); v != words_end(i); ++v) {
+    for_each_unit(v->word, v->seen, [&](std::uint32_t u) { seen.push_back(u); });
+    for_each_unit(v->word, v->seen & live_.live(v->word), [&](std::uint32_t u) { credit.push_back(u); });
   }
-  credit_box_.push_back(box);
-  live_.remove(credit);
-  credit_before_.push_back(credit_before_.back() + credit.size());
+  std::uint64_t added = 0;
+  for (std::uint32_t u : credit) {
+    added += units_.weight(u);
+    live_.remove(u);
+  }
+  covered_points_ += added;
+  picks_.push_back(i);
+  gains_.push_back(added);
   credited_.push_back(std::move(credit));
-}
-
-std::uint64_t LazyCover::partial_bound(int i) const {
-  std::uint64_t b = gain(i);
-  for (std::uint32_t u : pending_[i])
-    if (!live_.removed()[u]) b += units_.weight(u);
-  return b;
 }
 
 namespace {
 
 // Walks per group of an evaluation that may stop early. MBS's viewpoint stage, 3 interleaved runs:
-// 16 was the fastest of 16 / 32 / 48 / 64 (the last split between the cores); single runs of 8 and
-// 24 gave 450 and 349 ms against ~420 (24 picks other viewpoints: MBS's path 1266.5 m, over its
-// target). docs/benchmark.md, session 8.
+// 16 was the fastest of 16 / 32 / 48 / 64 (docs/benchmark.md, session 8).
 constexpr std::size_t kWalkGroup = 16;
 
-}  // namespace
+// A unit whose line of sight is still to walk, and the index of its word among the candidate's.
+struct Walk {
+  std::uint32_t unit;
+  std::uint32_t word;
+};
 
 // Farthest first, in 16 bands of squared distance: far units are the likeliest to be hidden (more
 // of the structure lies between), and each hidden one lowers the bound, so a loser is found out
-// sooner. A counting sort; within a band the units keep their order.
-void LazyCover::order_walks(const Pose& pose, UnitSet& units) const {
+// sooner. A counting sort; within a band the units keep their (ascending) order.
+void order_walks(const VisibilityModel& visibility, const Vec3& eye, std::vector<Walk>& walks) {
   constexpr int kBands = 16;
-  const double range = visibility_.camera().max_range();
+  const double range = visibility.camera().max_range();
   const double scale = kBands / (range * range);
-  std::vector<std::uint8_t> band(units.size());
+  std::vector<std::uint8_t> band(walks.size());
   int start[kBands + 1] = {};
-  for (std::size_t k = 0; k < units.size(); ++k) {
-    const double d2 = (visibility_.rep_point(units[k]) - pose.position).squaredNorm();
+  for (std::size_t k = 0; k < walks.size(); ++k) {
+    const double d2 = (visibility.rep_point(walks[k].unit) - eye).squaredNorm();
     band[k] = static_cast<std::uint8_t>(kBands - 1 - std::min(kBands - 1, static_cast<int>(d2 * scale)));
     ++start[band[k] + 1];
   }
   for (int b = 0; b < kBands; ++b) start[b + 1] += start[b];
-  UnitSet out(units.size());
-  for (std::size_t k = 0; k < units.size(); ++k) out[start[band[k]]++] = units[k];
-  units.swap(out);
+  std::vector<Walk> out(walks.size());
+  for (std::size_t k = 0; k < walks.size(); ++k) out[start[band[k]]++] = walks[k];
+  walks.swap(out);
 }
 
+}  // namespace
+
 std::uint64_t LazyCover::evaluate(int i, std::uint64_t threshold, long long& walks) {
-  Candidate& c = pool_[i];
-  UnitSet& pending = pending_[i];
-  std::uint64_t seen = 0, rest = 0;
-  if (state_[i] == kBounded) {
-    pending = visibility_.units_in_view(c.pose, live_);
-    order_walks(c.pose, pending);
-  } else {
-    std::erase_if(pending, [&](std::uint32_t u) { return live_.removed()[u] != 0; });
-    seen = gain(i);
-  }
-  for (std::uint32_t u : pending) rest += units_.weight(u);
+  const Candidate& c = pool_[i];
+  ViewWord* const words = words_begin(i);
+  const std::size_t word_count = static_cast<std::size_t>(words_end(i) - words);
+  // The uncovered units still to walk: their order is that of a first evaluation, less what is
+  // covered since (the bands depend on the pose only).
+  std::vector<Walk> pending;
+  std::uint64_t seen = state_[i] == kBounded ? 0 : gain(i), rest = 0;
+  for (std::size_t k = 0; k < word_count; ++k)
+    for_each_unit(words[k].word, words[k].todo & live_.live(words[k].word), [&](std::uint32_t u) {
+      pending.push_back({u, static_cast<std::uint32_t>(k)});
+      rest += units_.weight(u);
+    });
+  order_walks(visibility_, c.pose.position, pending);
   // Groups of walks, the bound tested after each; with no best known yet nothing can stop it, and
   // all the walks go in one call (which splits long lists between the cores).
   const std::size_t group = threshold > 0 && stop_early_ ? kWalkGroup : pending.size();
-  char group_clear[kWalkGroup];
-  std::vector<char> all_clear(group > kWalkGroup ? group : 0);
-  char* clear = group > kWalkGroup ? all_clear.data() : group_clear;
+  std::vector<std::uint32_t> ids(std::min(group, pending.size()));
+  std::vector<char> clear(ids.size());
   std::size_t done = 0;
   while (done < pending.size()) {
     const std::size_t n = std::min(group, pending.size() - done);
-    visibility_.lines_of_sight(c.pose.position, pending.data() + done, n, clear);
+    for (std::size_t k = 0; k < n; ++k) ids[k] = pending[done + k].unit;
+    visibility_.lines_of_sight(c.pose.position, ids.data(), n, clear.data());
     for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t u = pending[done + k];
-      rest -= units_.weight(u);
+      const Walk& w = pending[done + k];
+      const std::uint64_t bit = std::uint64_t{1} << (w.unit & 63);
+      ViewWord& v = words[w.word];
+      v.todo &= ~bit;
+      rest -= units_.weight(w.unit);
       if (clear[k]) {
-        c.seen.push_back(u);
-        seen += units_.weight(u);
+        v.seen |= bit;
+        seen += units_.weight(w.unit);
       }
     }
     done += n;
     walks += static_cast<long long>(n);
     if (seen + rest < threshold) break;
   }
-  pending.erase(pending.begin(), pending.begin() + static_cast<long>(done));
-  if (pending.empty()) {
-    state_[i] = kExact;
-    UnitSet().swap(pending);
-    std::sort(c.seen.begin(), c.seen.end());
-  } else {
-    state_[i] = kPartial;
-  }
+  state_[i] = done == pending.size() ? kExact : kPartial;
   return seen + rest;
 }
 
@@ -235,16 +205,12 @@ void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
     refresh.clear();
     fresh.clear();
     for (int i : batch) (stamp_[i] == picks_.size() ? fresh : refresh).push_back(i);
-    value.assign(refresh.size(), 0);
-    each(refresh.size(), [&](std::size_t k) {
-      const int i = refresh[k];
-      value[k] = state_[i] == kExact ? gain(i) : state_[i] == kPartial ? partial_bound(i) : refreshed_bound(i);
-    });
-    for (std::size_t k = 0; k < refresh.size(); ++k) {
-      const int i = refresh[k];
+    // A refresh costs a few popcounts per word: done here, as a fork and join would cost more.
+    for (const int i : refresh) {
+      const std::uint64_t v = bound(i);
       if (state_[i] != kExact) ++refreshes_;
-      push(i, value[k]);
-      if (state_[i] == kExact && value[k] > 0) consider(i, value[k]);
+      push(i, v);
+      if (state_[i] == kExact && v > 0) consider(i, v);
     }
     const std::uint64_t threshold = best >= 0 ? best_gain : 0;
     value.assign(fresh.size(), 0);

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -43,57 +47,70 @@ FrustumTest::FrustumTest(const Camera& camera, const CameraFrame& frame, const V
   }
 }
 
-// An AVX2 copy chosen at load time (an ifunc) on x86-64, except under ThreadSanitizer: its
-// runtime is not up yet when the loader runs the chooser, and the program dies before main.
-#if defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define FCPLAN_NO_TARGET_CLONES 1
-#endif
-#endif
-#if defined(__SANITIZE_THREAD__)
-#define FCPLAN_NO_TARGET_CLONES 1
-#endif
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(FCPLAN_NO_TARGET_CLONES)
-#define FCPLAN_AVX2_CLONE __attribute__((target_clones("avx2", "default")))
-#else
-#define FCPLAN_AVX2_CLONE
-#endif
-
 namespace {
 
-// Branch-free, so that it vectorises; the weights are whole numbers, so the sum is exact in any
-// order (below 2^53). On x86-64 an AVX2 copy is chosen at load time where the CPU has it (twice as
-// fast here); it computes the same IEEE products and sums (AVX2 implies no fused multiply-add).
-// A free function: clang takes target_clones only on a function's first declaration.
-FCPLAN_AVX2_CLONE
-std::uint64_t weight_in_frustum(const FrustumTest& t, const double* x, const double* y, const double* z,
-                                const double* w, std::size_t n) {
-  const double e0 = t.e[0], e1 = t.e[1], e2 = t.e[2], f0 = t.f[0], f1 = t.f[1], f2 = t.f[2];
-  const double l0 = t.l[0], l1 = t.l[1], l2 = t.l[2], u0 = t.u[0], u1 = t.u[1], u2 = t.u[2];
-  const double th = t.tan_h, tv = t.tan_v, r2 = t.range_sq;
-  double sum = 0.0;
-#pragma omp simd reduction(+ : sum)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = x[i] - e0, dy = y[i] - e1, dz = z[i] - e2;
-    const double depth = dx * f0 + dy * f1 + dz * f2;
-    const double dist_sq = dx * dx + dy * dy + dz * dz;
-    const double side = dx * l0 + dy * l1 + dz * l2;
-    const double height = dx * u0 + dy * u1 + dz * u2;
-    double v = w[i];
-    v = depth > 0.0 ? v : 0.0;
-    v = dist_sq <= r2 ? v : 0.0;
-    v = std::fabs(side) <= th * depth ? v : 0.0;
-    v = std::fabs(height) <= tv * depth ? v : 0.0;
-    sum += v;
+using FrustumBits = std::uint64_t (*)(const FrustumTest&, const double*, const double*, const double*, std::size_t);
+
+std::uint64_t frustum_bits_scalar(const FrustumTest& t, const double* x, const double* y, const double* z,
+                                  std::size_t n) {
+  std::uint64_t bits = 0;
+  for (std::size_t i = 0; i < n; ++i) bits |= static_cast<std::uint64_t>(t.holds(x[i], y[i], z[i])) << i;
+  return bits;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) inline __m256d dot_avx2(__m256d a, __m256d b, __m256d c, __m256d p, __m256d q,
+                                                        __m256d r) {
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a, p), _mm256_mul_pd(b, q)), _mm256_mul_pd(c, r));
+}
+
+// Four points at a time: the same IEEE products and sums as FrustumTest::holds, in the same order
+// (AVX2 without fused multiply-add), so the same answers; a compare mask per test.
+__attribute__((target("avx2"))) std::uint64_t frustum_bits_avx2(const FrustumTest& t, const double* x, const double* y,
+                                                                const double* z, std::size_t n) {
+  const __m256d e0 = _mm256_set1_pd(t.e[0]), e1 = _mm256_set1_pd(t.e[1]), e2 = _mm256_set1_pd(t.e[2]);
+  const __m256d f0 = _mm256_set1_pd(t.f[0]), f1 = _mm256_set1_pd(t.f[1]), f2 = _mm256_set1_pd(t.f[2]);
+  const __m256d l0 = _mm256_set1_pd(t.l[0]), l1 = _mm256_set1_pd(t.l[1]), l2 = _mm256_set1_pd(t.l[2]);
+  const __m256d u0 = _mm256_set1_pd(t.u[0]), u1 = _mm256_set1_pd(t.u[1]), u2 = _mm256_set1_pd(t.u[2]);
+  const __m256d th = _mm256_set1_pd(t.tan_h), tv = _mm256_set1_pd(t.tan_v), r2 = _mm256_set1_pd(t.range_sq);
+  const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0);
+  std::uint64_t bits = 0;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(x + i), e0);
+    const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(y + i), e1);
+    const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(z + i), e2);
+    const __m256d depth = dot_avx2(dx, dy, dz, f0, f1, f2);
+    const __m256d dist_sq = dot_avx2(dx, dy, dz, dx, dy, dz);
+    const __m256d side = _mm256_andnot_pd(sign, dot_avx2(dx, dy, dz, l0, l1, l2));
+    const __m256d height = _mm256_andnot_pd(sign, dot_avx2(dx, dy, dz, u0, u1, u2));
+    __m256d in = _mm256_and_pd(_mm256_cmp_pd(depth, zero, _CMP_GT_OQ), _mm256_cmp_pd(dist_sq, r2, _CMP_LE_OQ));
+    in = _mm256_and_pd(in, _mm256_cmp_pd(side, _mm256_mul_pd(th, depth), _CMP_LE_OQ));
+    in = _mm256_and_pd(in, _mm256_cmp_pd(height, _mm256_mul_pd(tv, depth), _CMP_LE_OQ));
+    bits |= static_cast<std::uint64_t>(_mm256_movemask_pd(in)) << i;
   }
-  return static_cast<std::uint64_t>(sum);
+  return bits | (frustum_bits_scalar(t, x + i, y + i, z + i, n - i) << i);
+}
+
+FrustumBits choose_frustum_bits() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") ? frustum_bits_avx2 : frustum_bits_scalar;
+}
+#else
+FrustumBits choose_frustum_bits() { return frustum_bits_scalar; }
+#endif
+
+// Chosen once, at the first call. Not by the loader (target_clones, an ifunc): under
+// ThreadSanitizer the chooser would run before TSan's runtime is up, and the program died before main.
+std::uint64_t frustum_bits(const FrustumTest& t, const double* x, const double* y, const double* z, std::size_t n) {
+  static const FrustumBits chosen = choose_frustum_bits();
+  return chosen(t, x, y, z, n);
 }
 
 }  // namespace
 
-std::uint64_t FrustumTest::weight_in_view(const double* x, const double* y, const double* z, const double* w,
-                                          std::size_t n) const {
-  return weight_in_frustum(*this, x, y, z, w, n);
+std::uint64_t FrustumTest::bits(const double* x, const double* y, const double* z, std::size_t n) const {
+  return frustum_bits(*this, x, y, z, n);
 }
 
 VisibilityModel::VisibilityModel(const std::vector<Vec3>& points, const SurfaceUnits& units,
@@ -124,8 +141,7 @@ Aabb VisibilityModel::frustum_box(const CameraFrame& f, const Vec3& eye) const {
 }
 
 template <class Visit>
-void VisibilityModel::for_cells_in_frustum(const CameraFrame& f, const Vec3& eye, Visit&& visit,
-                                           const LiveUnits* live) const {
+void VisibilityModel::for_cells_in_frustum(const CameraFrame& f, const Vec3& eye, Visit&& visit) const {
   const double range = camera_.max_range();
   const Aabb box = frustum_box(f, eye);
   Index3 clo, chi;
@@ -137,7 +153,7 @@ void VisibilityModel::for_cells_in_frustum(const CameraFrame& f, const Vec3& eye
       for (int x = clo.x(); x <= chi.x(); ++x) {
         const Index3 c(x, y, z);
         const std::size_t cl = units_.cell_linear(c);
-        const std::uint32_t first = units_.cell_begin(cl), last = live ? first + live->live(cl) : units_.cell_end(cl);
+        const std::uint32_t first = units_.cell_begin(cl), last = units_.cell_end(cl);
         if (first == last) continue;
         const Vec3 bmin = units_.cell_min(c), bmax = bmin + Vec3::Constant(cs);
         if (box_distance_sq(eye, bmin, bmax) > range * range || !planes.may_touch(eye, bmin, bmax)) continue;
@@ -191,70 +207,23 @@ UnitSet VisibilityModel::visible_units(const Pose& pose, const std::vector<char>
   return seen;
 }
 
-UnitSet VisibilityModel::units_in_view(const Pose& pose, const LiveUnits& live) const {
+void VisibilityModel::in_view_words(const Pose& pose, const LiveUnitBits& live, std::vector<ViewWord>& out) const {
   const CameraFrame f = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
   const FrustumTest test(camera_, f, pose.position);
-  const WeightedPoints& s = live.slots();
-  UnitSet in_view;
-  for_cells_in_frustum(
-      f, pose.position,
-      [&](std::uint32_t first, std::uint32_t last) {
-        for (std::uint32_t k = first; k < last; ++k)
-          if (test.holds(s.x[k], s.y[k], s.z[k])) in_view.push_back(live.unit(k));
-      },
-      &live);
-  return in_view;
-}
-
-std::uint64_t VisibilityModel::frustum_weight(const Pose& pose, const LiveUnits& live) const {
-  const CameraFrame f = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
-  const FrustumTest test(camera_, f, pose.position);
-  std::uint64_t sum = 0;
-  for_cells_in_frustum(
-      f, pose.position,
-      [&](std::uint32_t first, std::uint32_t last) { sum += live.slots().weight_in_view(test, first, last); }, &live);
-  return sum;
-}
-
-LiveUnits::LiveUnits(const VisibilityModel& visibility) : units_(visibility.units()) {
-  const std::size_t cells = static_cast<std::size_t>(units_.cell_dims().prod());
-  live_.resize(cells);
-  cell_of_.resize(units_.size());
-  for (std::size_t c = 0; c < cells; ++c) {
-    live_[c] = units_.cell_end(c) - units_.cell_begin(c);
-    for (std::uint32_t u = units_.cell_begin(c); u < units_.cell_end(c); ++u) cell_of_[u] = static_cast<std::uint32_t>(c);
-  }
-  for (std::uint32_t u = 0; u < units_.size(); ++u) {
-    slots_.push_back(visibility.rep_point(u), units_.weight(u));
-    unit_.push_back(u);
-  }
-  gone_.assign(units_.size(), 0);
-}
-
-void LiveUnits::remove(const UnitSet& gone) {
-  touched_.clear();
-  for (std::uint32_t u : gone) {
-    gone_[u] = 1;
-    touched_.push_back(cell_of_[u]);
-  }
-  std::sort(touched_.begin(), touched_.end());
-  touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
-  for (const std::size_t c : touched_) {  // stable: the live units keep their order
-    const std::uint32_t first = units_.cell_begin(c), last = first + live_[c];
-    std::uint32_t kept = first;
-    for (std::uint32_t k = first; k < last; ++k) {
-      if (gone_[unit_[k]]) continue;
-      if (kept != k) {
-        slots_.x[kept] = slots_.x[k];
-        slots_.y[kept] = slots_.y[k];
-        slots_.z[kept] = slots_.z[k];
-        slots_.w[kept] = slots_.w[k];
-        unit_[kept] = unit_[k];
-      }
-      ++kept;
+  const std::size_t start = out.size();
+  // A cell's units are a range of ids: tested word by word, 64 ids at most at a time. Cells come
+  // in ascending order, so a word that two cells share is the last one pushed.
+  for_cells_in_frustum(f, pose.position, [&](std::uint32_t first, std::uint32_t last) {
+    for (std::uint32_t lo = first; lo < last;) {
+      const std::uint32_t w = lo >> 6, hi = std::min(last, (w + 1) * 64);
+      const std::uint64_t bits =
+          (test.bits(reps_.x.data() + lo, reps_.y.data() + lo, reps_.z.data() + lo, hi - lo) << (lo & 63)) & live.live(w);
+      lo = hi;
+      if (bits == 0) continue;
+      if (out.size() > start && out.back().word == w) out.back().todo |= bits;
+      else out.push_back(ViewWord{bits, 0, w});
     }
-    live_[c] = kept - first;
-  }
+  });
 }
 
 std::vector<UnitSet> VisibilityModel::visible_units(const std::vector<Pose>& poses) const {

@@ -25,7 +25,7 @@ Vec3 uniform(std::mt19937_64& rng, double lo, double hi) {
 
 // Points in view, out of view, and on (or a rounding away from) each of the frustum's boundaries:
 // the four side planes and the range sphere.
-TEST(FrustumTest, WeightInViewAgreesWithCameraInFrustumPointForPoint) {
+TEST(FrustumTest, InViewAgreesWithCameraInFrustumPointForPoint) {
   CameraConfig cc;
   cc.hfov_deg = 75;
   cc.vfov_deg = 55;
@@ -38,7 +38,7 @@ TEST(FrustumTest, WeightInViewAgreesWithCameraInFrustumPointForPoint) {
     const Vec3 eye = uniform(rng, -20, 20);
     const CameraFrame f = CameraFrame::of(0.5 * angle(rng), angle(rng));
     const FrustumTest test(camera, f, eye);
-    WeightedPoints pts;
+    PointArrays pts;
     for (int k = 0; k < 400; ++k) {
       const double depth = 12.0 * unit(rng);
       const double sh = (2 * unit(rng) - 1) * camera.tan_half_hfov(), sv = (2 * unit(rng) - 1) * camera.tan_half_vfov();
@@ -49,19 +49,23 @@ TEST(FrustumTest, WeightInViewAgreesWithCameraInFrustumPointForPoint) {
         case 2: p = eye + depth * (f.forward + sh * f.left + (k % 8 < 4 ? 1 : -1) * camera.tan_half_vfov() * f.up); break;  // top, bottom
         default: p = eye + cc.max_range_m * (f.forward + sh * f.left + sv * f.up).normalized(); break;                       // range
       }
-      pts.push_back(p, static_cast<double>(1 + k % 5));
+      pts.push_back(p);
     }
-    std::uint64_t expected = 0;
+    // In runs of 1 to 64 points, so that the four-at-a-time loop and its tail both serve.
+    std::vector<char> mask(pts.size(), 7);
+    for (std::size_t i = 0, n = 1; i < pts.size(); i += n, n = n % 64 + 1) {
+      n = std::min(n, pts.size() - i);
+      const std::uint64_t bits = test.bits(pts.x.data() + i, pts.y.data() + i, pts.z.data() + i, n);
+      for (std::size_t k = 0; k < n; ++k) mask[i + k] = static_cast<char>((bits >> k) & 1u);
+      ASSERT_EQ(n == 64 ? 0u : bits >> n, 0u);
+    }
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const Vec3 p(pts.x[i], pts.y[i], pts.z[i]);
       const bool seen = camera.in_frustum(f, eye, p);
       ASSERT_EQ(test.holds(p.x(), p.y(), p.z()), seen) << "pose " << pose << " point " << i;
-      ASSERT_EQ(pts.weight_in_view(test, i, i + 1), seen ? static_cast<std::uint64_t>(pts.w[i]) : 0u)
-          << "pose " << pose << " point " << i;
-      expected += seen ? static_cast<std::uint64_t>(pts.w[i]) : 0u;
+      ASSERT_EQ(mask[i], seen ? 1 : 0) << "pose " << pose << " point " << i;
       (seen ? in : out) += 1;
     }
-    ASSERT_EQ(pts.weight_in_view(test, 0, pts.size()), expected);
   }
   EXPECT_GT(in, 10000);
   EXPECT_GT(out, 10000);
@@ -169,14 +173,15 @@ struct OccludedWorld {
   }
 };
 
-// The live units against brute force: after removals in random batches, a pose's bound is the
-// sum of the points of the live units in its view, and its in-view list is the one that marking
-// the removed units as skipped gives.
-TEST(LiveUnits, BoundsAndInViewListsSkipExactlyTheRemovedUnits) {
+// The live units and the in-view words against brute force: after removals in random batches, a
+// pose's words hold exactly the live units in its view, in ascending words, and their points (the
+// cover's bound) are those units' points.
+TEST(LiveUnitBits, InViewWordsHoldExactlyTheLiveUnitsInView) {
   const OccludedWorld world;
   const SurfaceUnits& units = world.units;
   const VisibilityModel visibility(world.points, units, world.occlusion, world.camera);
-  LiveUnits live(visibility);
+  LiveUnitBits live(units);
+  ASSERT_GE(live.planes(), 2);  // the world's units hold up to a few points: weights need planes
   std::vector<char> removed(units.size(), 0);
   std::mt19937_64 rng(5);
   std::uint64_t in_view_points = 0;
@@ -184,22 +189,42 @@ TEST(LiveUnits, BoundsAndInViewListsSkipExactlyTheRemovedUnits) {
     for (std::size_t k = 0; k < world.poses.size(); k += 7) {
       const Pose& pose = world.poses[k];
       const CameraFrame f = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
-      std::uint64_t expected = 0;
+      UnitSet expected;
+      std::uint64_t expected_points = 0;
       for (std::uint32_t u = 0; u < units.size(); ++u)
-        if (!removed[u] && world.camera.in_frustum(f, pose.position, world.points[units.rep(u)])) expected += units.weight(u);
-      ASSERT_EQ(visibility.frustum_weight(pose, live), expected) << "round " << round << " pose " << k;
-      ASSERT_EQ(visibility.units_in_view(pose, live), visibility.units_in_view(pose, &removed))
-          << "round " << round << " pose " << k;
-      in_view_points += expected;
+        if (!removed[u] && world.camera.in_frustum(f, pose.position, world.points[units.rep(u)])) {
+          expected.push_back(u);
+          expected_points += units.weight(u);
+        }
+      std::vector<ViewWord> words;
+      visibility.in_view_words(pose, live, words);
+      UnitSet got;
+      for (std::size_t w = 0; w < words.size(); ++w) {
+        ASSERT_NE(words[w].todo, 0u);
+        ASSERT_EQ(words[w].seen, 0u);
+        if (w > 0) {
+          ASSERT_LT(words[w - 1].word, words[w].word);
+        }
+        for_each_unit(words[w].word, words[w].todo, [&](std::uint32_t u) { got.push_back(u); });
+      }
+      ASSERT_EQ(got, expected) << "round " << round << " pose " << k;
+      ASSERT_EQ(live.points(words.data(), words.data() + words.size(), true), expected_points);
+      ASSERT_EQ(live.points(words.data(), words.data() + words.size(), false), 0u);
+      // Half of them as seen: the points of those still live.
+      std::uint64_t half = 0;
+      for (ViewWord& v : words) {
+        v.seen = v.todo & 0x5555555555555555ull;
+        for_each_unit(v.word, v.seen, [&](std::uint32_t u) { half += units.weight(u); });
+      }
+      ASSERT_EQ(live.points(words.data(), words.data() + words.size(), false), half);
+      in_view_points += expected_points;
     }
-    // A batch of removals, in no particular order (a pick's credit is ascending; the cover's
-    // later ones need not be).
-    UnitSet gone;
     for (std::uint32_t u = 0; u < units.size(); ++u)
-      if (!removed[u] && rng() % 4 == 0) gone.push_back(u);
-    std::shuffle(gone.begin(), gone.end(), rng);
-    for (std::uint32_t u : gone) removed[u] = 1;
-    live.remove(gone);
+      if (!removed[u] && rng() % 4 == 0) {
+        removed[u] = 1;
+        live.remove(u);
+      }
+    ASSERT_EQ(live.removed(), removed);
   }
   EXPECT_GT(in_view_points, 10000u);
 }

@@ -1,10 +1,14 @@
 // Greedy weighted set cover over candidate poses whose visible sets are computed only when the
-// greedy needs them ("lazier than lazy" greedy). Each candidate carries a key: until evaluated, an
-// upper bound of what it adds (the uncovered points in its frustum and range, occlusion not
-// tested, cheap); once evaluated, its exact gain. Keys only fall as coverage grows, so a candidate
-// whose key is fresh and tops every other key is the true best (with a tolerance: within that share
-// of the best). Exact evaluations test only the units still uncovered, which is all any later gain
-// can use.
+// greedy needs them (lazy greedy). Each candidate carries a key: until evaluated, an upper bound of
+// what it adds (the uncovered points in its frustum and range, occlusion not tested); once
+// evaluated, its exact gain. Keys only fall as coverage grows, so a candidate whose key is fresh
+// and tops every other key is the true best (with a tolerance: within that share of the best).
+// Exact evaluations test only the units still uncovered, which is all any later gain can use.
+//
+// Each candidate keeps its units in view as a sparse bitset over unit ids (unit_bits.hpp), found
+// once when it joins the pool: the units whose line of sight is still to walk and those walked and
+// seen. Every key, bound or gain, is then the points of the uncovered units among them, a few
+// popcounts per word, so bringing a key up to date costs about as much as reading it.
 //
 // An evaluation walks the lines of sight in groups of 16, farthest units first, and stops early
 // once the candidate cannot be the best of its turn: what it has seen plus all it has still to
@@ -13,9 +17,10 @@
 // if it comes back to the top. Most candidates evaluated are never picked, so many of their walks
 // are never made (MBS: 1.5 M walks per run before, 0.83 M with early stops).
 //
-// Work is done in batches of a fixed size from the top of the heap, in parallel (oneTBB): first
-// the stale keys of the batch, then its evaluations. Batch composition and the early stops depend
-// only on the heap, so results never depend on the thread count.
+// Work is done in batches of a fixed size from the top of the heap: first the stale keys of the
+// batch, in turn (each costs well under a microsecond), then its evaluations, in parallel (oneTBB).
+// Batch composition and the early stops depend only on the heap, so results never depend on the
+// thread count.
 #pragma once
 
 #include <algorithm>
@@ -23,7 +28,9 @@
 #include <queue>
 #include <vector>
 
+#include "fcplan/core/large_buffer.hpp"
 #include "fcplan/viewpoints/steps.hpp"
+#include "fcplan/viewpoints/unit_bits.hpp"
 
 namespace fcplan {
 
@@ -56,6 +63,8 @@ class LazyCover {
   // Per pick: the units it covered first (the greedy's credit).
   const std::vector<UnitSet>& credited() const { return credited_; }
   const std::vector<char>& covered() const { return live_.removed(); }
+  // The units not yet covered, with their weights.
+  const LiveUnitBits& live() const { return live_; }
   // Per pick made (before any pruning), the points it added: the greedy's coverage curve.
   const std::vector<std::uint64_t>& gains() const { return gains_; }
   std::uint64_t covered_points() const { return covered_points_; }
@@ -75,41 +84,37 @@ class LazyCover {
     bool operator<(const Key& o) const { return value != o.value ? value < o.value : index > o.index; }
   };
   // How far a candidate's visible set is known: not at all (its key bounds the frustum), in part
-  // (`seen` holds what the walks so far found; `pending_` the units still to walk), or wholly.
+  // (its words' `seen` hold what the walks so far found, `todo` the units still to walk), or wholly.
   enum State : char { kBounded = 0, kPartial = 1, kExact = 2 };
+  // The points of the uncovered units candidate i has seen, and with those it has still to walk:
+  // its exact gain once evaluated, its key (an upper bound) until then.
   std::uint64_t gain(int i) const;
-  // gain(i) plus the uncovered points of the units candidate i has still to walk.
-  std::uint64_t partial_bound(int i) const;
+  std::uint64_t bound(int i) const;
   // Walks candidate i's lines of sight (resuming where it stopped) until it is complete or its
   // bound falls below `threshold`; returns its exact gain or that bound.
   std::uint64_t evaluate(int i, std::uint64_t threshold, long long& walks);
-  // The order in which an evaluation walks the units in view.
-  void order_walks(const Pose& pose, UnitSet& units) const;
-  // The bound of unevaluated candidate i now: its stored bound less the in-view points of the
-  // units covered since it was computed (picks' credits, culled by their boxes), or a full
-  // recount when many units were covered since.
-  std::uint64_t refreshed_bound(int i) const;
   void push(int i, std::uint64_t value);
   void pick(int i);
+  ViewWord* words_begin(int i) { return words_.data() + first_word_[i]; }
+  ViewWord* words_end(int i) { return words_.data() + first_word_[i + 1]; }
+  const ViewWord* words_begin(int i) const { return words_.data() + first_word_[i]; }
+  const ViewWord* words_end(int i) const { return words_.data() + first_word_[i + 1]; }
 
   const VisibilityModel& visibility_;
   const SurfaceUnits& units_;
-  LiveUnits live_;  // the units not yet covered: gains, bounds and in-view lists
+  LiveUnitBits live_;  // the units not yet covered
   double tolerance_;
   int batch_;
-  std::vector<Candidate> pool_;
+  std::vector<Candidate> pool_;     // `seen` filled for picks only
   std::vector<State> state_;
-  std::vector<UnitSet> pending_;  // per candidate in part evaluated: the units still to walk
+  std::vector<std::size_t> first_word_;  // per candidate + 1: its words in words_
+  LargeVector<ViewWord> words_;
   std::vector<char> picked_;
   std::vector<std::size_t> stamp_;  // picks made when the key was computed
-  std::vector<std::uint64_t> key_;  // the key pushed last
   std::priority_queue<Key> heap_;
   std::vector<int> picks_;
   std::vector<UnitSet> credited_;
-  std::vector<Aabb> credit_box_;              // per pick: bounds of its credited units
-  std::vector<std::size_t> credit_before_;    // per pick + 1: units credited before it
   std::vector<std::uint64_t> gains_;
-  WeightedPoints credit_points_;          // the credited units of every pick, pick by pick
   std::uint64_t covered_points_ = 0;
   bool stop_early_;
   int max_evaluations_ = 0;

@@ -12,13 +12,14 @@
 #include "fcplan/core/camera.hpp"
 #include "fcplan/geometry/sparse_occupancy.hpp"
 #include "fcplan/viewpoints/surface_units.hpp"
+#include "fcplan/viewpoints/unit_bits.hpp"
 
 namespace fcplan {
 
 using UnitSet = std::vector<std::uint32_t>;  // ascending unit ids
 
 // Camera::in_frustum for one pose, term for term (the same products summed in the same order, so
-// the same answers), applied to points held as coordinate arrays: a loop the compiler vectorises.
+// the same answers), applied to points held as coordinate arrays.
 struct FrustumTest {
   double e[3], f[3], l[3], u[3];  // eye; forward, left and up axes
   double tan_h, tan_v, range_sq;
@@ -31,9 +32,9 @@ struct FrustumTest {
     return std::fabs(dx * l[0] + dy * l[1] + dz * l[2]) <= tan_h * depth &&
            std::fabs(dx * u[0] + dy * u[1] + dz * u[2]) <= tan_v * depth;
   }
-  // The sum of w[i] over the points (x[i], y[i], z[i]), i < n, in view.
-  std::uint64_t weight_in_view(const double* x, const double* y, const double* z, const double* w,
-                               std::size_t n) const;
+  // The points (x[i], y[i], z[i]), i < n <= 64, in view: bit i for point i. Four points at a time
+  // on CPUs with AVX2.
+  std::uint64_t bits(const double* x, const double* y, const double* z, std::size_t n) const;
 };
 
 // Points as coordinate arrays.
@@ -46,20 +47,6 @@ struct PointArrays {
     z.push_back(p.z());
   }
 };
-
-// Points as coordinate arrays with a weight each (whole numbers).
-struct WeightedPoints : PointArrays {
-  std::vector<double> w;
-  void push_back(const Vec3& p, double weight) {
-    PointArrays::push_back(p);
-    w.push_back(weight);
-  }
-  std::uint64_t weight_in_view(const FrustumTest& t, std::size_t first, std::size_t last) const {
-    return t.weight_in_view(x.data() + first, y.data() + first, z.data() + first, w.data() + first, last - first);
-  }
-};
-
-class LiveUnits;
 
 class VisibilityModel {
  public:
@@ -80,11 +67,10 @@ class VisibilityModel {
   // of occluders (clear[k] = 1), the occlusion test of visible_units. Long lists are split among
   // the cores; each answer has its own slot, so the result does not depend on the thread count.
   void lines_of_sight(const Vec3& eye, const std::uint32_t* units, std::size_t n, char* clear) const;
-  // The same, over the units of `live` only: the same list as with `skip` marking the rest.
-  UnitSet units_in_view(const Pose& pose, const LiveUnits& live) const;
-  // An upper bound of what `pose` can add: the points of the units of `live` in its frustum and
-  // range (occlusion not tested).
-  std::uint64_t frustum_weight(const Pose& pose, const LiveUnits& live) const;
+  // The units of `live` in the frustum and range of `pose` (occlusion not tested), appended to
+  // `out` as ViewWords in ascending word order: `todo` holds them, `seen` is empty. Their points
+  // bound what the pose can add.
+  void in_view_words(const Pose& pose, const LiveUnitBits& live, std::vector<ViewWord>& out) const;
   // Unit u's representative point.
   const Vec3& rep_point(std::uint32_t u) const { return points_[units_.rep(u)]; }
   // Whether unit u is seen from `pose`.
@@ -102,43 +88,16 @@ class VisibilityModel {
   void for_units_in_frustum(const CameraFrame& frame, const Vec3& eye, const std::vector<char>* skip,
                             Visit&& visit) const;
 
-  // Calls visit(first, last) for the unit ranges of the coarse cells that may meet the frustum;
-  // with `live`, the ranges of their live slots, and only for cells with any.
+  // Calls visit(first, last) for the unit ranges of the coarse cells that may meet the frustum,
+  // in ascending order, skipping cells without units.
   template <class Visit>
-  void for_cells_in_frustum(const CameraFrame& frame, const Vec3& eye, Visit&& visit,
-                            const LiveUnits* live = nullptr) const;
+  void for_cells_in_frustum(const CameraFrame& frame, const Vec3& eye, Visit&& visit) const;
 
   const std::vector<Vec3>& points_;
   const SurfaceUnits& units_;
   PointArrays reps_;  // per unit: its representative point
   const SparseOccupancy& occlusion_;
   Camera camera_;
-};
-
-// The units not yet covered, packed cell by cell: cell c's unit slots [units.cell_begin(c),
-// units.cell_begin(c) + live(c)) hold its live units in ascending order, their representative
-// points and weights side by side (sums over them stay vectorised). The greedy cover's bounds and
-// in-view lists then skip covered units and cells with none left: about half the units a bound
-// used to test on Pipe and MBS were covered.
-class LiveUnits {
- public:
-  explicit LiveUnits(const VisibilityModel& visibility);
-  // Removes these units (any order; each at most once, and live) and repacks their cells.
-  void remove(const UnitSet& gone);
-  std::uint32_t live(std::size_t cell) const { return live_[cell]; }
-  const WeightedPoints& slots() const { return slots_; }
-  std::uint32_t unit(std::size_t slot) const { return unit_[slot]; }
-  // Per unit: removed (covered).
-  const std::vector<char>& removed() const { return gone_; }
-
- private:
-  const SurfaceUnits& units_;
-  WeightedPoints slots_;
-  std::vector<std::uint32_t> unit_;     // per slot: the unit it holds
-  std::vector<std::uint32_t> live_;     // per cell: its live units
-  std::vector<std::uint32_t> cell_of_;  // per unit: its cell
-  std::vector<char> gone_;              // per unit: removed
-  std::vector<std::size_t> touched_;    // scratch of remove()
 };
 
 }  // namespace fcplan
