@@ -28,37 +28,27 @@ void SparseOccupancy::set(const Index3& i) {
   bricks_[b][bit >> 6] |= std::uint64_t{1} << (bit & 63);
 }
 
-void SparseOccupancy::view(const Index3& v, BlockView& out) const {
-  const Index3 b(v.x() >> kBlockShift, v.y() >> kBlockShift, v.z() >> kBlockShift);
-  out.block = b;
+void SparseOccupancy::view_outside(BlockView& out) const {
   // Outside the block table no block holds points; the distance there is at least the distance
   // to the table and at least that of the nearest block on the table (clamping only brings b closer).
   int outside = 0;
   Index3 inner;
   for (int k = 0; k < 3; ++k) {
-    inner[k] = std::clamp(b[k], 0, blocks_[k] - 1);
-    outside = std::max(outside, std::abs(b[k] - inner[k]));
+    inner[k] = std::clamp(out.block[k], 0, blocks_[k] - 1);
+    outside = std::max(outside, std::abs(out.block[k] - inner[k]));
   }
-  const std::size_t bl = block_linear(inner.x(), inner.y(), inner.z());
-  if (outside == 0 && table_[bl] != kEmpty) {
-    out.bits = bricks_[table_[bl]].data();
-    return;
-  }
-  out.bits = nullptr;
-  const int r = std::max<int>(outside, distance_[bl]) - 1;  // blocks within r are free
-  for (int k = 0; k < 3; ++k) {
-    out.free_lo[k] = (b[k] - r) * (1 << kBlockShift);
-    out.free_hi[k] = (b[k] + r + 1) * (1 << kBlockShift) - 1;
-  }
+  const std::uint32_t e = table_[block_linear(inner.x(), inner.y(), inner.z())];
+  const int inner_distance = e < kFree ? 0 : static_cast<int>(e - kFree) + 1;
+  free_box(out, std::max(outside, inner_distance) - 1);
 }
 
 // The Chebyshev (L-infinity) distance transform of the non-empty blocks, capped at
 // kMaxFreeRadius: separable, one 1D min-max pass per axis, each O(blocks * cap).
 void SparseOccupancy::compute_distances() {
   const int cap = kMaxFreeRadius;
-  distance_.assign(table_.size(), static_cast<std::uint8_t>(cap));
+  std::vector<std::uint8_t> distance(table_.size(), static_cast<std::uint8_t>(cap));
   for (std::size_t k = 0; k < table_.size(); ++k)
-    if (table_[k] != kEmpty) distance_[k] = 0;
+    if (table_[k] != kEmpty) distance[k] = 0;
   std::vector<std::uint8_t> line, out;
   for (int axis = 0; axis < 3; ++axis) {
     const int n = blocks_[axis];
@@ -72,7 +62,7 @@ void SparseOccupancy::compute_distances() {
         b[a2] = v;
         auto at = [&](int i) -> std::uint8_t& {
           b[axis] = i;
-          return distance_[block_linear(b.x(), b.y(), b.z())];
+          return distance[block_linear(b.x(), b.y(), b.z())];
         };
         for (int i = 0; i < n; ++i) line[i] = at(i);
         for (int i = 0; i < n; ++i) {
@@ -86,6 +76,8 @@ void SparseOccupancy::compute_distances() {
         for (int i = 0; i < n; ++i) at(i) = out[i];
       }
   }
+  for (std::size_t k = 0; k < table_.size(); ++k)
+    if (table_[k] == kEmpty) table_[k] = kFree + distance[k] - 1u;
 }
 
 SparseOccupancy SparseOccupancy::of_points(const std::vector<Vec3>& points, double resolution_m) {

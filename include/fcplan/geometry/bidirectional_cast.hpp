@@ -26,6 +26,18 @@
 
 namespace fcplan {
 
+// floor(x) and ceil(x) for |x| < 2^31, through an integer conversion: the baseline x86-64 has no
+// rounding instruction, and std::floor / std::ceil cost a library sequence each (a walk makes
+// six floors and up to a few ceils).
+inline int floor_int(double x) {
+  const int i = static_cast<int>(x);
+  return i - (x < i);
+}
+inline int ceil_int(double x) {
+  const int i = static_cast<int>(x);
+  return i + (x > i);
+}
+
 // The boundary crossings of a segment a -> b on a voxel lattice (origin, resolution).
 struct SegmentCrossings {
   Index3 first, last, step;
@@ -38,9 +50,9 @@ struct SegmentCrossings {
     const Vec3 ga = (a - origin) / resolution, gb = (b - origin) / resolution;
     total = 0;
     for (int k = 0; k < 3; ++k) {
-      const double d = gb[k] - ga[k], fa = std::floor(ga[k]);
-      first[k] = static_cast<int>(fa);
-      last[k] = static_cast<int>(std::floor(gb[k]));
+      first[k] = floor_int(ga[k]);
+      last[k] = floor_int(gb[k]);
+      const double d = gb[k] - ga[k], fa = first[k];
       step[k] = d > 0 ? 1 : (d < 0 ? -1 : 0);
       rate[k] = std::abs(d);
       dt[k] = step[k] != 0 ? 1.0 / rate[k] : 0.0;
@@ -58,7 +70,8 @@ struct SegmentCrossings {
   // The number of crossings of axis m that come before (t_e, k_e), given that it lies in
   // [lo, hi]: estimated from the rate, made exact by comparing with t(m, j) itself.
   int crossings_before(int m, int lo, int hi, double t_e, int k_e) const {
-    int j = std::clamp(static_cast<int>(std::ceil((t_e - t0[m]) * rate[m])), lo, hi);
+    const double estimate = std::clamp((t_e - t0[m]) * rate[m], lo - 1.0, hi + 1.0);
+    int j = std::clamp(ceil_int(estimate), lo, hi);
     while (j > lo && !before(m, j - 1, t_e, k_e)) --j;
     while (j < hi && before(m, j, t_e, k_e)) ++j;
     return j;

@@ -59,19 +59,37 @@ class SparseOccupancy {
       return (bits[bit >> 6] >> (bit & 63)) & 1u;
     }
   };
-  // The view of the block holding voxel v.
-  void view(const Index3& v, BlockView& out) const;
+  // The view of the block holding voxel v: one table read inside the grid (the walks' inner loop).
+  void view(const Index3& v, BlockView& out) const {
+    const int bx = v.x() >> kBlockShift, by = v.y() >> kBlockShift, bz = v.z() >> kBlockShift;
+    out.block = Index3(bx, by, bz);
+    if (static_cast<unsigned>(bx) >= static_cast<unsigned>(blocks_.x()) ||
+        static_cast<unsigned>(by) >= static_cast<unsigned>(blocks_.y()) ||
+        static_cast<unsigned>(bz) >= static_cast<unsigned>(blocks_.z())) {
+      view_outside(out);
+      return;
+    }
+    const std::uint32_t e = table_[block_linear(bx, by, bz)];
+    if (e < kFree) {
+      out.bits = bricks_[e].data();
+      return;
+    }
+    free_box(out, static_cast<int>(e - kFree));
+  }
   // 1 for an occupied voxel, 0 for a free one or one outside the grid (as VoxelGrid::get).
   std::uint8_t get(const Index3& i) const {
     if (!inside(i)) return 0;
     const std::uint32_t b = table_[block_linear(i.x() >> 3, i.y() >> 3, i.z() >> 3)];
-    if (b == kEmpty) return 0;
+    if (b >= kFree) return 0;
     const int bit = ((i.z() & 7) << 6) | ((i.y() & 7) << 3) | (i.x() & 7);
     return static_cast<std::uint8_t>((bricks_[b][bit >> 6] >> (bit & 63)) & 1u);
   }
 
  private:
-  static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+  // A table entry below kFree is a brick index; kFree + r marks a block without points whose
+  // blocks within Chebyshev distance r are all free (r = the distance to a block with points - 1).
+  static constexpr std::uint32_t kFree = 0xFFFFFF00u;
+  static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;  // a block without points, before compute_distances
   using Brick = std::array<std::uint64_t, 8>;  // 512 bits: x fastest, then y, then z
 
   void init_lattice(const Vec3& origin, double resolution, const Index3& dims);
@@ -85,9 +103,18 @@ class SparseOccupancy {
   Index3 dims_ = Index3::Zero();
   Index3 blocks_ = Index3::Zero();
   void compute_distances();
+  // The view of a block outside the table (out.block set).
+  void view_outside(BlockView& out) const;
+  // Marks out's block free, with the blocks within r of it.
+  static void free_box(BlockView& out, int r) {
+    out.bits = nullptr;
+    for (int k = 0; k < 3; ++k) {
+      out.free_lo[k] = (out.block[k] - r) * (1 << kBlockShift);
+      out.free_hi[k] = (out.block[k] + r + 1) * (1 << kBlockShift) - 1;
+    }
+  }
 
-  std::vector<std::uint32_t> table_;     // per 8^3 block: brick index or kEmpty
-  std::vector<std::uint8_t> distance_;   // per block: Chebyshev distance to a block with points (capped)
+  std::vector<std::uint32_t> table_;  // per 8^3 block: brick index, or kFree + its free radius
   std::vector<Brick> bricks_;
 };
 
