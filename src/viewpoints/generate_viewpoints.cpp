@@ -1,7 +1,7 @@
 // Skeleton-guided viewpoint generation (paper V), the shared steps:
 //   V-A  volumetric map, internal space, sampling rays (volumetric_map.cpp);
 //   eq. 3 poses along the sampling rays (candidates.cpp);
-//   V-B  visibility by bidirectional ray casting (visibility_sets.cpp);
+//   V-B  visibility by ray casting on the metric's occlusion grid (visibility_sets.cpp);
 //   then the choice of viewpoints, by the paper's V-C (paper_flow.cpp) or by a lazy greedy set
 //   cover (greedy_flow.cpp, the default: see docs/benchmark.md, "What each step contributes").
 #include <tbb/parallel_for.h>
@@ -24,7 +24,7 @@ Generator::Generator(const std::vector<Vec3>& points, const Decomposition& decom
       units_(points, map.occupied),
       occlusion_(SparseOccupancy::of_points(points, config.eval.voxel_m)),
       camera_(config.camera),
-      visibility_(points, units_, occlusion_, camera_),
+      visibility_(points, units_, occlusion_, camera_, config.viewpoints.min_clearance_m),
       safety_(map, units_, points, config),
       subspace_count_(decomposition.subspace_count) {
   ray_direction_.assign(units_.size(), Vec3::Zero());

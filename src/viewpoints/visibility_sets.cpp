@@ -9,7 +9,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "fcplan/geometry/bidirectional_cast.hpp"
+#include "fcplan/geometry/sight_walk.hpp"
 
 namespace fcplan {
 namespace {
@@ -114,13 +114,15 @@ std::uint64_t FrustumTest::bits(const double* x, const double* y, const double* 
 }
 
 VisibilityModel::VisibilityModel(const std::vector<Vec3>& points, const SurfaceUnits& units,
-                                 const SparseOccupancy& occlusion, const Camera& camera)
-    : points_(points), units_(units), occlusion_(occlusion), camera_(camera) {
+                                 const SparseOccupancy& occlusion, const Camera& camera, double eye_clearance_m)
+    : points_(points), units_(units), occlusion_(occlusion), camera_(camera), eye_clearance_m_(eye_clearance_m) {
   for (std::size_t u = 0; u < units_.size(); ++u) reps_.push_back(points_[units_.rep(u)]);
+
 }
 
 bool VisibilityModel::sees_point(const CameraFrame& frame, const Vec3& eye, std::uint32_t i) const {
-  return sees_bidirectional(camera_, frame, eye, occlusion_, points_[i]);
+  return camera_.in_frustum(frame, eye, points_[i]) &&
+         line_of_sight_from_target(occlusion_, eye, points_[i], eye_clearance_m_);
 }
 
 bool VisibilityModel::sees_unit(const Pose& pose, std::uint32_t u) const {
@@ -157,7 +159,7 @@ void VisibilityModel::for_cells_in_frustum(const CameraFrame& f, const Vec3& eye
         if (first == last) continue;
         const Vec3 bmin = units_.cell_min(c), bmax = bmin + Vec3::Constant(cs);
         if (box_distance_sq(eye, bmin, bmax) > range * range || !planes.may_touch(eye, bmin, bmax)) continue;
-        visit(first, last);
+        visit(cl, first, last);
       }
 }
 
@@ -166,7 +168,7 @@ void VisibilityModel::for_units_in_frustum(const CameraFrame& f, const Vec3& eye
                                            Visit&& visit) const {
   const FrustumTest test(camera_, f, eye);
   const double *x = reps_.x.data(), *y = reps_.y.data(), *z = reps_.z.data();
-  for_cells_in_frustum(f, eye, [&](std::uint32_t first, std::uint32_t last) {
+  for_cells_in_frustum(f, eye, [&](std::size_t, std::uint32_t first, std::uint32_t last) {
     for (std::uint32_t u = first; u < last; ++u)
       if ((!skip || !(*skip)[u]) && test.holds(x[u], y[u], z[u])) visit(u);
   });
@@ -181,7 +183,7 @@ UnitSet VisibilityModel::units_in_view(const Pose& pose, const std::vector<char>
 
 void VisibilityModel::lines_of_sight(const Vec3& eye, const std::uint32_t* units, std::size_t n, char* clear) const {
   const auto walk = [&](std::size_t k) {
-    clear[k] = line_of_sight_bidirectional(occlusion_, eye, points_[units_.rep(units[k])]) ? 1 : 0;
+    clear[k] = line_of_sight_from_target(occlusion_, eye, points_[units_.rep(units[k])], eye_clearance_m_) ? 1 : 0;
   };
   // Long lists are split into chunks that the other core may take: the greedy cover's first
   // evaluations after a pick walk all their units in one call (no best gain is known yet to stop
@@ -211,17 +213,23 @@ void VisibilityModel::in_view_words(const Pose& pose, const LiveUnitBits& live, 
   const CameraFrame f = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
   const FrustumTest test(camera_, f, pose.position);
   const std::size_t start = out.size();
-  // A cell's units are a range of ids: tested word by word, 64 ids at most at a time. Cells come
-  // in ascending order, so a word that two cells share is the last one pushed.
-  for_cells_in_frustum(f, pose.position, [&](std::uint32_t first, std::uint32_t last) {
+  // A cell's units are a range of ids: tested word by word, 64 ids at most at a time, and only
+  // where some are live. Cells come in ascending order, so a word that two cells share is the
+  // last one pushed.
+  for_cells_in_frustum(f, pose.position, [&](std::size_t, std::uint32_t first, std::uint32_t last) {
     for (std::uint32_t lo = first; lo < last;) {
       const std::uint32_t w = lo >> 6, hi = std::min(last, (w + 1) * 64);
-      const std::uint64_t bits =
-          (test.bits(reps_.x.data() + lo, reps_.y.data() + lo, reps_.z.data() + lo, hi - lo) << (lo & 63)) & live.live(w);
+      const std::uint64_t range = (hi - lo == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << (hi - lo)) - 1) << (lo & 63);
+      const std::uint64_t alive = live.live(w) & range;
+      if (alive != 0) {
+        const std::uint64_t bits =
+            (test.bits(reps_.x.data() + lo, reps_.y.data() + lo, reps_.z.data() + lo, hi - lo) << (lo & 63)) & alive;
+        if (bits != 0) {
+          if (out.size() > start && out.back().word == w) out.back().todo |= bits;
+          else out.push_back(ViewWord{bits, 0, w});
+        }
+      }
       lo = hi;
-      if (bits == 0) continue;
-      if (out.size() > start && out.back().word == w) out.back().todo |= bits;
-      else out.push_back(ViewWord{bits, 0, w});
     }
   });
 }

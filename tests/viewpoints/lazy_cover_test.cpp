@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "fcplan/geometry/bidirectional_cast.hpp"
+#include "fcplan/geometry/sight_walk.hpp"
 #include "fcplan/geometry/sparse_occupancy.hpp"
 #include "fcplan/geometry/visibility.hpp"
 #include "fcplan/geometry/voxel_grid.hpp"

@@ -1,6 +1,7 @@
 // Which surface units a viewpoint sees: the coverage metric's "seen" (Camera frustum and range,
 // occlusion by the metric's occupancy grid with the target's 26-neighbourhood excluded) tested at
-// each unit's representative point, the occlusion walked by bidirectional ray casting (paper V-B).
+// each unit's representative point, the occlusion walked from the point toward the eye (paper V-B;
+// geometry/sight_walk.hpp).
 // Only the coarse cells that the frustum overlaps are visited. Thread safe; batches run on all
 // cores (oneTBB), one result slot per pose, so results never depend on the thread count.
 #pragma once
@@ -50,8 +51,10 @@ struct PointArrays {
 
 class VisibilityModel {
  public:
+  // `eye_clearance_m`: every eye given to the model has no cloud point within this distance (the
+  // viewpoints' clearance, SafetyModel), so the lines of sight end where they enter that ball.
   VisibilityModel(const std::vector<Vec3>& points, const SurfaceUnits& units, const SparseOccupancy& occlusion,
-                  const Camera& camera);
+                  const Camera& camera, double eye_clearance_m = 0.0);
 
   const Camera& camera() const { return camera_; }
   const SurfaceUnits& units() const { return units_; }
@@ -88,8 +91,8 @@ class VisibilityModel {
   void for_units_in_frustum(const CameraFrame& frame, const Vec3& eye, const std::vector<char>* skip,
                             Visit&& visit) const;
 
-  // Calls visit(first, last) for the unit ranges of the coarse cells that may meet the frustum,
-  // in ascending order, skipping cells without units.
+  // Calls visit(cell, first, last) for the coarse cells that may meet the frustum and their unit
+  // ranges, in ascending order, skipping cells without units.
   template <class Visit>
   void for_cells_in_frustum(const CameraFrame& frame, const Vec3& eye, Visit&& visit) const;
 
@@ -98,6 +101,7 @@ class VisibilityModel {
   PointArrays reps_;  // per unit: its representative point
   const SparseOccupancy& occlusion_;
   Camera camera_;
+  double eye_clearance_m_;
 };
 
 }  // namespace fcplan

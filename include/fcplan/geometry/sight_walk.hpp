@@ -1,19 +1,21 @@
-// Bidirectional ray casting (BiRC, paper V-B): the occlusion test of geometry/visibility.hpp
-// (line_of_sight: the segment eye -> point crosses no occupied voxel outside the 3x3x3 block around
-// the point's voxel), with the segment's voxels visited from both ends toward the middle. An
-// occluder near either end then stops the walk early; in coverage queries the occluder usually
-// sits near the surface point (the surface itself seen at a grazing angle, the far side of a pipe).
+// Lines of sight on the occlusion grid (paper V-B): whether the segment eye -> point crosses no
+// occupied voxel outside the 3x3x3 block around the point's voxel (line_of_sight of
+// geometry/visibility.hpp, the coverage metric's test).
 //
-// Both directions walk one and the same voxel sequence, that of traverse_segment: the merge of the
-// three per-axis sequences of boundary crossings t_k(j) = t0_k + j dt_k, smallest first, ties to
-// the lower axis. The backward cursor takes the same crossings largest first, ties to the higher
-// axis, so it retraces the forward sequence exactly (every crossing parameter is computed by one
-// expression, never accumulated). Either cursor can also jump out of an axis-aligned box of free
-// voxels in one step, landing exactly where the step-by-step walk would.
+// The voxels are one sequence, that of traverse_segment: the merge of the three per-axis sequences
+// of boundary crossings t_k(j) = t0_k + j dt_k, smallest first, ties to the lower axis (every
+// crossing parameter computed by one expression, never accumulated). ForwardCursor walks it from
+// the eye; BackwardCursor takes the same crossings largest first, ties to the higher axis, so it
+// retraces the forward sequence exactly. Either can jump out of an axis-aligned box of free voxels
+// in one step, landing exactly where the step-by-step walk would.
 //
-// `Occupancy` is any grid with origin(), resolution() and get(const Index3&) (VoxelGrid,
-// SparseOccupancy); one with block views (SparseOccupancy::view) lets the walks jump. Thread safe for
-// concurrent reads.
+// line_of_sight_from_target, the walk the viewpoint stage uses, goes once from the point toward
+// the eye: an occluder usually sits near the surface point (the surface itself seen at a grazing
+// angle, the far side of a pipe). It reads the grid brick by brick, jumps the free boxes of
+// SparseOccupancy, and ends where the rest of the segment lies in a ball around the eye known to
+// hold no point (a viewpoint's clearance). The paper's walk from both ends gave the same answers
+// for more instructions once the two cursors' state no longer fitted the registers
+// (docs/benchmark.md, session 11). Thread safe for concurrent reads.
 #pragma once
 
 #include <algorithm>
@@ -22,6 +24,7 @@
 #include <limits>
 
 #include "fcplan/core/camera.hpp"
+#include "fcplan/geometry/sparse_occupancy.hpp"
 #include "fcplan/geometry/voxel_grid.hpp"
 
 namespace fcplan {
@@ -205,84 +208,104 @@ bool line_of_sight_one_way(const Occupancy& occ, const Vec3& eye, const Vec3& po
   return clear;
 }
 
-// line_of_sight() walked from both ends toward the middle (BiRC). The backward walk first steps
-// out of the target's 3x3x3 block, whose voxels never occlude; they are a suffix of the sequence
-// (each coordinate moves monotonically to the target's), so the forward walk never meets them.
-// Then the two walks alternate, one voxel or one free box each; the answer is the same as the
-// one-way walk's, voxel for voxel.
-// An occupancy that can hand out the free box around a voxel (SparseOccupancy's BlockView). The
-// type requirement comes first: without it clang rejects the parameter's type outright instead of
-// the concept being false.
-template <class Occupancy>
-concept HasBlockView = requires { typename Occupancy::BlockView; } &&
-                       requires(const Occupancy& o, const Index3& i, typename Occupancy::BlockView& w) { o.view(i, w); };
-
-template <class Occupancy>
-bool line_of_sight_bidirectional(const Occupancy& occ, const Vec3& eye, const Vec3& point,
-                                 long long* visits = nullptr) {
-  constexpr bool kBlocks = HasBlockView<Occupancy>;
-  struct NoView {};
-  using View = decltype([] {
-    if constexpr (kBlocks) return typename Occupancy::BlockView{};
-    else return NoView{};
-  }());
-  // 1 occupied; 0 free; 2 free and so is the view's box around it (the walk jumps across it).
-  const auto probe = [&occ](const Index3& v, View& view) -> int {
-    if constexpr (kBlocks) {
-      if (!view.holds(v)) occ.view(v, view);
-      return view.bits ? (view.occupied(v) ? 1 : 0) : 2;
-    } else {
-      return occ.get(v) != 0 ? 1 : 0;
-    }
-  };
+// line_of_sight() walked once from the point toward the eye, through SparseOccupancy's bricks and
+// free boxes. `eye_clear_m`: no cloud point lies within this distance of the eye (0: none known),
+// so no voxel wholly within that distance less a voxel diagonal of it is occupied, and the walk
+// ends there. The answer is the one-way walk's, voxel for voxel. `visits`, when given, is increased
+// by the number of voxels and boxes looked up.
+inline bool line_of_sight_from_target(const SparseOccupancy& occ, const Vec3& eye, const Vec3& point,
+                                      double eye_clear_m = 0.0, long long* visits = nullptr) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   const SegmentCrossings c(occ.origin(), occ.resolution(), eye, point);
-  ForwardCursor f(c);
-  BackwardCursor b(c);
-  View front_view{}, back_view{};
-  int lo = 0, hi = c.total;  // sequence indices still to check: [lo, hi]
-  while (hi >= 0 && in_target_block(b.voxel(), c.last)) {
-    if (--hi >= 0) b.retreat();
-  }
+  // The backward cursor, unrolled into locals: voxel, crossings still done per axis, the parameter
+  // of the last of them (the next to undo).
+  int v[3] = {c.last[0], c.last[1], c.last[2]};
+  int j[3] = {c.count[0], c.count[1], c.count[2]};
+  double prev[3];
+  for (int k = 0; k < 3; ++k) prev[k] = j[k] > 0 ? c.t(k, j[k] - 1) : -kInf;
+  int remaining = c.total;
+  // Voxels met at a parameter at most t_free lie within the eye's clear ball.
+  const double length = (point - eye).norm();
+  const double reach = eye_clear_m - std::sqrt(3.0) * occ.resolution();
+  const double t_free = reach > 0.0 && length > 0.0 ? reach / length * (1.0 - 1e-9) : -kInf;
   long long n = 0;
-  bool clear = true;
-  while (lo <= hi) {
-    ++n;
-    const int front = probe(f.voxel(), front_view);
-    if (front == 1) {
-      clear = false;
-      break;
-    }
-    if constexpr (kBlocks) {
-      if (front == 2) {
-        f.skip_box(front_view.free_lo, front_view.free_hi);
-        lo = f.index();
-      }
-    }
-    if (front == 0 && ++lo <= hi) f.advance();
-    if (lo > hi) break;
-    ++n;
-    const int back = probe(b.voxel(), back_view);
-    if (back == 1) {
-      clear = false;
-      break;
-    }
-    if constexpr (kBlocks) {
-      if (back == 2) {
-        b.skip_box(back_view.free_lo, back_view.free_hi);
-        hi = b.index();
-      }
-    }
-    if (back == 0 && lo <= --hi) b.retreat();
+  const auto done = [&](bool clear) {
+    if (visits) *visits += n;
+    return clear;
+  };
+  // Undoes the last crossing (largest t, ties to the higher axis): its axis, and whether the rest
+  // of the segment, before that crossing, lies in the eye's clear ball.
+  bool in_ball = false;
+  const auto retreat = [&]() -> int {
+    int k = 2;
+    if (prev[1] > prev[k]) k = 1;
+    if (prev[0] > prev[k]) k = 0;
+    in_ball = prev[k] <= t_free;
+    v[k] -= c.step[k];
+    const int left = --j[k];
+    --remaining;
+    prev[k] = left > 0 ? c.t(k, left - 1) : -kInf;
+    return k;
+  };
+  // Out of the target's block: each coordinate moves monotonically away from the target's, so the
+  // walk has left the block once one of them is 2 away.
+  for (int away[3] = {0, 0, 0};;) {
+    if (remaining == 0) return done(true);
+    const int k = retreat();
+    if (in_ball) return done(true);
+    if (++away[k] == 2) break;
   }
-  if (visits) *visits += n;
-  return clear;
-}
-
-// The coverage metric's "seen" (geometry/visibility.hpp sees()) with the occlusion test by BiRC.
-template <class Occupancy>
-bool sees_bidirectional(const Camera& camera, const CameraFrame& frame, const Vec3& eye, const Occupancy& occ,
-                        const Vec3& point) {
-  return camera.in_frustum(frame, eye, point) && line_of_sight_bidirectional(occ, eye, point);
+  SparseOccupancy::BlockView view;
+  for (;;) {
+    ++n;
+    occ.view(Index3(v[0], v[1], v[2]), view);
+    if (view.bits != nullptr) {
+      // Voxel by voxel until the walk leaves the brick.
+      const std::uint64_t* bits = view.bits;
+      for (;;) {
+        if ((bits[v[2] & 7] >> (((v[1] & 7) << 3) | (v[0] & 7))) & 1u) return done(false);
+        if (remaining == 0) return done(true);
+        const int k = retreat();
+        if (in_ball) return done(true);
+        if (((v[k] + (c.step[k] > 0 ? 1 : 0)) & 7) == 0) break;  // crossed the brick's face
+        ++n;
+      }
+      continue;
+    }
+    // Out of the free box in one jump (BackwardCursor::skip_box): the crossing that leaves it is
+    // the largest (t, axis) among each axis' leaving crossing; the other axes keep the crossings
+    // that come before it.
+    const Index3& lo = view.free_lo;
+    const Index3& hi = view.free_hi;
+    int e = -1, leave[3];
+    double te = -kInf;
+    for (int k = 2; k >= 0; --k) {
+      leave[k] = c.step[k] > 0 ? lo[k] - c.first[k] - 1 : (c.step[k] < 0 ? c.first[k] - hi[k] - 1 : -1);
+      if (leave[k] >= 0) {
+        const double t = c.t(k, leave[k]);
+        if (t > te) {
+          te = t;
+          e = k;
+        }
+      }
+    }
+    if (e < 0 || te <= t_free) return done(true);  // the eye is in the box, or the rest is in its clear ball
+    for (int m = 0; m < 3; ++m) {
+      int q = 0;
+      if (m == e) {
+        q = leave[m];
+      } else if (c.step[m] != 0) {
+        const int lo_j = std::max(0, leave[m] + 1), hi_j = j[m];
+        q = std::clamp(ceil_int(std::clamp((te - c.t0[m]) * c.rate[m], lo_j - 1.0, hi_j + 1.0)), lo_j, hi_j);
+        while (q > lo_j && !c.before(m, q - 1, te, e)) --q;
+        while (q < hi_j && c.before(m, q, te, e)) ++q;
+      }
+      remaining += q - j[m];
+      j[m] = q;
+      v[m] = c.first[m] + c.step[m] * q;
+      prev[m] = q > 0 ? c.t(m, q - 1) : -kInf;
+    }
+  }
 }
 
 }  // namespace fcplan

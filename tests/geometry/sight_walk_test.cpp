@@ -1,10 +1,12 @@
-// BiRC (paper V-B) answers exactly what the one-way traversal of the shared occlusion model
-// answers, on random rays through random voxel worlds; and the compact occupancy is the metric's grid.
+// The walk from the target (paper V-B) answers exactly what the one-way traversal of the shared
+// occlusion model answers, on random rays through random voxel worlds, with and without the eye's
+// clear ball; and the compact occupancy is the metric's grid.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
-#include "fcplan/geometry/bidirectional_cast.hpp"
+#include "fcplan/geometry/sight_walk.hpp"
 #include "fcplan/geometry/sparse_occupancy.hpp"
 #include "fcplan/geometry/visibility.hpp"
 
@@ -48,7 +50,7 @@ TEST(SparseOccupancy, SameLatticeAndVoxelsAsTheMetricGrid) {
   }
 }
 
-TEST(BidirectionalCast, ReversedWalkRetracesTheForwardVoxels) {
+TEST(SightWalk, ReversedWalkRetracesTheForwardVoxels) {
   std::mt19937_64 rng(11);
   for (int r = 0; r < 2000; ++r) {
     const Vec3 a = random_point(rng, Vec3(-2, -2, -2), Vec3(8, 8, 8));
@@ -71,7 +73,7 @@ TEST(BidirectionalCast, ReversedWalkRetracesTheForwardVoxels) {
   }
 }
 
-TEST(BidirectionalCast, BoxJumpLandsWhereTheStepByStepWalkLeavesTheBox) {
+TEST(SightWalk, BoxJumpLandsWhereTheStepByStepWalkLeavesTheBox) {
   std::mt19937_64 rng(5);
   auto inside = [](const Index3& v, const Index3& lo, const Index3& hi) {
     return (v.array() >= lo.array()).all() && (v.array() <= hi.array()).all();
@@ -139,10 +141,10 @@ TEST(SparseOccupancy, BlockViewsReadTheGridAndTheirFreeBoxesAreFree) {
   EXPECT_GT(boxes, 100);
 }
 
-TEST(BidirectionalCast, AgreesWithOneWayOnLongRaysThroughSparseWorlds) {
+TEST(SightWalk, AgreesWithOneWayOnLongRaysThroughSparseWorlds) {
   // Few scattered points over 40 m: most 8^3 blocks are free, so the block jumps are exercised.
   std::mt19937_64 rng(99);
-  long long blocked = 0, rays = 0, one_way_visits = 0, bidirectional_visits = 0;
+  long long blocked = 0, rays = 0, one_way_visits = 0, target_visits = 0;
   for (int world = 0; world < 4; ++world) {
     std::vector<Vec3> pts;
     for (int i = 0; i < 300; ++i) pts.push_back(random_point(rng, Vec3(0, 0, 0), Vec3(40, 30, 20)));
@@ -155,18 +157,18 @@ TEST(BidirectionalCast, AgreesWithOneWayOnLongRaysThroughSparseWorlds) {
       const Vec3 target = pts[rng() % pts.size()];
       const bool reference = line_of_sight(dense, eye, target);
       ASSERT_EQ(line_of_sight_one_way(sparse, eye, target, &one_way_visits), reference) << world << " " << r;
-      ASSERT_EQ(line_of_sight_bidirectional(sparse, eye, target, &bidirectional_visits), reference) << world << " " << r;
+      ASSERT_EQ(line_of_sight_from_target(sparse, eye, target, 0.0, &target_visits), reference) << world << " " << r;
       blocked += !reference;
     }
   }
   EXPECT_GT(blocked, rays / 10);
   EXPECT_LT(blocked, rays - rays / 10);
-  EXPECT_LT(bidirectional_visits * 2, one_way_visits);  // the block jumps skip most free voxels
+  EXPECT_LT(target_visits * 2, one_way_visits);  // the block jumps skip most free voxels
 }
 
-TEST(BidirectionalCast, AgreesWithOneWayOnRandomRaysThroughRandomWorlds) {
+TEST(SightWalk, AgreesWithOneWayOnRandomRaysThroughRandomWorlds) {
   std::mt19937_64 rng(2024);
-  long long one_way_visits = 0, bidirectional_visits = 0, blocked = 0, rays = 0;
+  long long one_way_visits = 0, target_visits = 0, blocked = 0, rays = 0;
   for (int world = 0; world < 20; ++world) {
     const auto pts = random_world(rng, 200 + 100 * world);
     const VoxelGrid dense = occupancy_grid(pts, 0.2);
@@ -177,18 +179,47 @@ TEST(BidirectionalCast, AgreesWithOneWayOnRandomRaysThroughRandomWorlds) {
       const Vec3 target = r % 2 ? pts[rng() % pts.size()] : random_point(rng, Vec3(0, 0, 0), Vec3(6, 5, 4));
       const bool reference = line_of_sight(dense, eye, target);
       ASSERT_EQ(line_of_sight_one_way(dense, eye, target, &one_way_visits), reference) << world << " " << r;
-      ASSERT_EQ(line_of_sight_bidirectional(dense, eye, target, &bidirectional_visits), reference) << world << " " << r;
-      ASSERT_EQ(line_of_sight_bidirectional(sparse, eye, target), reference) << world << " " << r;
+      ASSERT_EQ(line_of_sight_from_target(sparse, eye, target, 0.0, &target_visits), reference) << world << " " << r;
       blocked += !reference;
     }
   }
-  // Both outcomes are exercised, and stopping from either end never visits more voxels.
+  // Both outcomes are exercised, and the walk from the target never visits more voxels.
   EXPECT_GT(blocked, rays / 10);
   EXPECT_LT(blocked, rays - rays / 10);
-  EXPECT_LE(bidirectional_visits, one_way_visits);
+  EXPECT_LE(target_visits, one_way_visits);
 }
 
-TEST(BidirectionalCast, OccluderNearTheTargetStopsTheBackwardWalkEarly) {
+// An eye with no point within r of it: the walk may end where it enters that ball, and the answers
+// stay the reference's. Eyes at every distance from the cloud, r its exact distance to the nearest
+// point (and a little less); the walks that end in the ball visit fewer voxels.
+TEST(SightWalk, EyesClearBallEndsTheWalkWithTheSameAnswer) {
+  std::mt19937_64 rng(31);
+  long long rays = 0, blocked = 0, with_ball = 0, without_ball = 0;
+  for (int world = 0; world < 6; ++world) {
+    const auto pts = random_world(rng, 150 + 80 * world);
+    const VoxelGrid dense = occupancy_grid(pts, 0.2);
+    const SparseOccupancy sparse = SparseOccupancy::of_points(pts, 0.2);
+    for (int r = 0; r < 400; ++r, ++rays) {
+      const Vec3 eye = random_point(rng, Vec3(-6, -6, -5), Vec3(12, 11, 9));
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Vec3& p : pts) nearest = std::min(nearest, (p - eye).norm());
+      const Vec3 target = pts[rng() % pts.size()];
+      const bool reference = line_of_sight(dense, eye, target);
+      for (const double clear : {nearest, 0.9 * nearest}) {
+        long long visits = 0;
+        ASSERT_EQ(line_of_sight_from_target(sparse, eye, target, clear, &visits), reference) << world << " " << r;
+        with_ball += clear == nearest ? visits : 0;
+      }
+      line_of_sight_from_target(sparse, eye, target, 0.0, &without_ball);
+      blocked += !reference;
+    }
+  }
+  EXPECT_GT(blocked, rays / 10);
+  EXPECT_LT(blocked, rays - rays / 10);
+  EXPECT_LT(with_ball, without_ball);
+}
+
+TEST(SightWalk, OccluderNearTheTargetStopsTheBackwardWalkEarly) {
   // A wall 0.6 m in front of the target, 10 m from the eye.
   std::vector<Vec3> pts;
   for (double y = -1; y <= 1; y += 0.1)
@@ -198,7 +229,7 @@ TEST(BidirectionalCast, OccluderNearTheTargetStopsTheBackwardWalkEarly) {
   const VoxelGrid occ = occupancy_grid(pts, 0.2);
   long long one = 0, two = 0;
   EXPECT_FALSE(line_of_sight_one_way(occ, Vec3(0.05, 0.05, 0.05), target, &one));
-  EXPECT_FALSE(line_of_sight_bidirectional(occ, Vec3(0.05, 0.05, 0.05), target, &two));
+  EXPECT_FALSE(line_of_sight_from_target(SparseOccupancy::of_grid(occ), Vec3(0.05, 0.05, 0.05), target, 0.0, &two));
   EXPECT_GT(one, 40);
   EXPECT_LE(two, 4);
 }
