@@ -27,6 +27,8 @@ void LazyCover::add(const std::vector<Pose>& poses, const std::vector<int>& subs
   const std::size_t first = pool_.size();
   for (std::size_t k = 0; k < poses.size(); ++k) pool_.push_back({poses[k], subspaces[k], {}});
   state_.resize(pool_.size(), kBounded);
+  order_.resize(pool_.size());
+  next_.resize(pool_.size(), 0);
   stamp_.resize(pool_.size(), 0);
   picked_.resize(pool_.size(), 0);
   // Each pose's words in a slot of its own, joined in pose order: the same words for any thread count.
@@ -68,32 +70,31 @@ namespace {
 
 // Walks per group of an evaluation that may stop early. MBS's viewpoint stage, 3 interleaved runs:
 // 16 was the fastest of 16 / 32 / 48 / 64 (docs/benchmark.md, session 8).
-constexpr std::size_t kWalkGroup = 16;
-
-// A unit whose line of sight is still to walk, and the index of its word among the candidate's.
-struct Walk {
-  std::uint32_t unit;
-  std::uint32_t word;
-};
+constexpr std::size_t kWalkGroup = 8;
 
 // Farthest first, in 16 bands of squared distance: far units are the likeliest to be hidden (more
 // of the structure lies between), and each hidden one lowers the bound, so a loser is found out
-// sooner. A counting sort; within a band the units keep their (ascending) order.
-void order_walks(const VisibilityModel& visibility, const Vec3& eye, std::vector<Walk>& walks) {
+// sooner. A counting sort of the walks (word index << 6 | bit); within a band they keep their
+// (ascending) order.
+void order_walks(const VisibilityModel& visibility, const Vec3& eye, const ViewWord* words,
+                 std::vector<std::uint32_t>& walks) {
   constexpr int kBands = 16;
   const double range = visibility.camera().max_range();
   const double scale = kBands / (range * range);
-  std::vector<std::uint8_t> band(walks.size());
+  thread_local std::vector<std::uint8_t> band;
+  thread_local std::vector<std::uint32_t> out;
+  band.resize(walks.size());
+  out.resize(walks.size());
   int start[kBands + 1] = {};
   for (std::size_t k = 0; k < walks.size(); ++k) {
-    const double d2 = (visibility.rep_point(walks[k].unit) - eye).squaredNorm();
+    const std::uint32_t u = words[walks[k] >> 6].word * 64 + (walks[k] & 63);
+    const double d2 = (visibility.rep_point(u) - eye).squaredNorm();
     band[k] = static_cast<std::uint8_t>(kBands - 1 - std::min(kBands - 1, static_cast<int>(d2 * scale)));
     ++start[band[k] + 1];
   }
   for (int b = 0; b < kBands; ++b) start[b + 1] += start[b];
-  std::vector<Walk> out(walks.size());
   for (std::size_t k = 0; k < walks.size(); ++k) out[start[band[k]]++] = walks[k];
-  walks.swap(out);
+  walks.assign(out.begin(), out.end());
 }
 
 }  // namespace
@@ -101,48 +102,72 @@ void order_walks(const VisibilityModel& visibility, const Vec3& eye, std::vector
 std::uint64_t LazyCover::evaluate(int i, std::uint64_t threshold, long long& walks) {
   const Candidate& c = pool_[i];
   ViewWord* const words = words_begin(i);
-  const std::size_t word_count = static_cast<std::size_t>(words_end(i) - words);
-  // The uncovered units still to walk: their order is that of a first evaluation, less what is
-  // covered since (the bands depend on the pose only).
-  std::vector<Walk> pending;
-  std::uint64_t seen = state_[i] == kBounded ? 0 : gain(i), rest = 0;
-  for (std::size_t k = 0; k < word_count; ++k)
-    for_each_unit(words[k].word, words[k].todo & live_.live(words[k].word), [&](std::uint32_t u) {
-      pending.push_back({u, static_cast<std::uint32_t>(k)});
-      rest += units_.weight(u);
-    });
-  order_walks(visibility_, c.pose.position, pending);
+  std::vector<std::uint32_t>& order = order_[i];
+  std::uint32_t& next = next_[i];
+  if (state_[i] == kBounded) {
+    // The walk order, fixed at the first evaluation: a resumed one goes on where it stopped,
+    // passing over the units covered since.
+    const auto word_count = static_cast<std::uint32_t>(words_end(i) - words);
+    for (std::uint32_t k = 0; k < word_count; ++k) {
+      std::uint64_t bits = words[k].todo & live_.live(words[k].word);
+      for (; bits != 0; bits &= bits - 1) order.push_back(k << 6 | static_cast<std::uint32_t>(__builtin_ctzll(bits)));
+    }
+    order_walks(visibility_, c.pose.position, words, order);
+    next = 0;
+  }
+  std::uint64_t seen = 0, rest = 0;
+  live_.points(words_begin(i), words_end(i), seen, rest);
   // Groups of walks, the bound tested after each; with no best known yet nothing can stop it, and
-  // all the walks go in one call (which splits long lists between the cores).
-  const std::size_t group = threshold > 0 && stop_early_ ? kWalkGroup : pending.size();
-  std::vector<std::uint32_t> ids(std::min(group, pending.size()));
-  std::vector<char> clear(ids.size());
-  std::size_t done = 0;
-  while (done < pending.size()) {
-    const std::size_t n = std::min(group, pending.size() - done);
-    for (std::size_t k = 0; k < n; ++k) ids[k] = pending[done + k].unit;
-    visibility_.lines_of_sight(c.pose.position, ids.data(), n, clear.data());
+  // all the walks go in one call (which splits long lists between the cores). A group's scratch is
+  // on the stack (a thread waiting for those cores may run another evaluation meanwhile).
+  const std::size_t group = threshold > 0 && stop_early_ ? kWalkGroup : order.size() - next;
+  std::uint32_t ids_small[kWalkGroup], slot_small[kWalkGroup];
+  char clear_small[kWalkGroup];
+  std::vector<std::uint32_t> ids_large, slot_large;
+  std::vector<char> clear_large;
+  if (group > kWalkGroup) {
+    ids_large.resize(group);
+    slot_large.resize(group);
+    clear_large.resize(group);
+  }
+  std::uint32_t* const ids = group > kWalkGroup ? ids_large.data() : ids_small;
+  std::uint32_t* const slot = group > kWalkGroup ? slot_large.data() : slot_small;
+  char* const clear = group > kWalkGroup ? clear_large.data() : clear_small;
+  while (next < order.size()) {
+    std::size_t n = 0;
+    for (; next < order.size() && n < group; ++next) {
+      const std::uint32_t w = order[next], u = words[w >> 6].word * 64 + (w & 63);
+      if (live_.removed()[u]) continue;
+      ids[n] = u;
+      slot[n++] = w;
+    }
+    visibility_.lines_of_sight(c.pose.position, ids, n, clear);
     for (std::size_t k = 0; k < n; ++k) {
-      const Walk& w = pending[done + k];
-      const std::uint64_t bit = std::uint64_t{1} << (w.unit & 63);
-      ViewWord& v = words[w.word];
+      const std::uint64_t bit = std::uint64_t{1} << (slot[k] & 63);
+      ViewWord& v = words[slot[k] >> 6];
       v.todo &= ~bit;
-      rest -= units_.weight(w.unit);
+      rest -= units_.weight(ids[k]);
       if (clear[k]) {
         v.seen |= bit;
-        seen += units_.weight(w.unit);
+        seen += units_.weight(ids[k]);
       }
     }
-    done += n;
     walks += static_cast<long long>(n);
+    // Past the covered units that follow: none left means the gain is exact.
+    while (next < order.size() && live_.removed()[words[order[next] >> 6].word * 64 + (order[next] & 63)]) ++next;
     if (seen + rest < threshold) break;
   }
-  state_[i] = done == pending.size() ? kExact : kPartial;
+  if (next < order.size()) {
+    state_[i] = kPartial;
+  } else {
+    state_[i] = kExact;
+    std::vector<std::uint32_t>().swap(order);
+  }
   return seen + rest;
 }
 
 void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
-  std::vector<int> batch, refresh, fresh;
+  std::vector<int> fresh;
   std::vector<std::uint64_t> value;
   std::vector<long long> walked;
   int best = -1;  // the best candidate with a fresh exact gain known since the last pick
@@ -186,33 +211,49 @@ void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
       best = -1;
       continue;
     }
-    // Take from the top every entry with a stale key or no exact gain yet, up to a batch.
-    batch.clear();
-    while (!heap_.empty() && static_cast<int>(batch.size()) < batch_) {
+    // From the top: stale keys are refreshed on the way (a few popcounts each) and go back into
+    // the heap; the first candidates found whose fresh key is a bound, up to a batch, are
+    // evaluated together. An exact fresh key at the top is a contender: its turn comes above.
+    fresh.clear();
+    bool contender = false;
+    while (!heap_.empty() && static_cast<int>(fresh.size()) < batch_) {
       const Key t = heap_.top();
-      if (picked_[t.index]) {
+      const int i = t.index;
+      if (picked_[i]) {
         heap_.pop();
         continue;
       }
-      if (t.value < min_gain || (stamp_[t.index] == picks_.size() && state_[t.index] == kExact)) break;
+      if (t.value < min_gain) break;
       heap_.pop();
-      batch.push_back(t.index);
-    }
-    if (batch.empty()) break;  // the top is under min_gain
-    // First the stale keys: exact gains refreshed from their sets, bounds re-bounded. Then the
-    // fresh bounds at the top earn an evaluation over the units still uncovered, which may stop
-    // as soon as it cannot beat the best exact gain known after the refreshes.
-    refresh.clear();
-    fresh.clear();
-    for (int i : batch) (stamp_[i] == picks_.size() ? fresh : refresh).push_back(i);
-    // A refresh costs a few popcounts per word: done here, as a fork and join would cost more.
-    for (const int i : refresh) {
+      if (stamp_[i] == picks_.size()) {
+        if (state_[i] == kExact) {
+          heap_.push(t);
+          contender = true;
+          break;
+        }
+        fresh.push_back(i);
+        continue;
+      }
       const std::uint64_t v = bound(i);
       if (state_[i] != kExact) ++refreshes_;
       push(i, v);
       if (state_[i] == kExact && v > 0) consider(i, v);
     }
-    const std::uint64_t threshold = best >= 0 ? best_gain : 0;
+    if (fresh.empty()) {
+      if (contender) continue;
+      break;  // the top is under min_gain
+    }
+    // Each evaluation walks until it is exact or its bound falls below the best exact gain known
+    // and below every key left in the heap: then another candidate's turn has come. In the round
+    // that reaches the cap on evaluations, only below the best gain known: the cap needs an exact
+    // gain to take.
+    std::uint64_t threshold = best >= 0 ? best_gain : 0;
+    int first_evaluations = 0;
+    for (const int i : fresh) first_evaluations += state_[i] == kBounded;
+    const bool cap_reached =
+        max_evaluations_ > 0 && evaluations_ - evaluations_at_pick_ + first_evaluations >= max_evaluations_;
+    while (!heap_.empty() && picked_[heap_.top().index]) heap_.pop();
+    if (!heap_.empty() && !cap_reached) threshold = std::max(threshold, heap_.top().value);
     value.assign(fresh.size(), 0);
     walked.assign(fresh.size(), 0);
     for (int i : fresh) evaluations_ += state_[i] == kBounded;

@@ -43,7 +43,21 @@ inline std::uint64_t weighted_count(const std::uint64_t* planes, int plane_count
   return sum;
 }
 
+inline void weighted_counts(const std::uint64_t* planes, int plane_count, const ViewWord* first, const ViewWord* last,
+                            std::uint64_t& seen, std::uint64_t& todo) {
+  seen = todo = 0;
+  for (const ViewWord* v = first; v != last; ++v) {
+    const std::uint64_t* p = planes + static_cast<std::size_t>(v->word) * plane_count;
+    for (int b = 0; b < plane_count; ++b) {
+      seen += static_cast<std::uint64_t>(std::popcount(v->seen & p[b])) << b;
+      todo += static_cast<std::uint64_t>(std::popcount(v->todo & p[b])) << b;
+    }
+  }
+}
+
 using WeightedCount = std::uint64_t (*)(const std::uint64_t*, int, const ViewWord*, const ViewWord*);
+using WeightedCounts = void (*)(const std::uint64_t*, int, const ViewWord*, const ViewWord*, std::uint64_t&,
+                                std::uint64_t&);
 
 // The baseline x86-64 has no popcount instruction (std::popcount is then a dozen instructions):
 // a copy compiled for it, chosen once at the first call where the CPU has it. Not by the loader
@@ -59,11 +73,21 @@ WeightedCount choose() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("popcnt") ? weighted_count_popcnt<kWithTodo> : weighted_count<kWithTodo>;
 }
+__attribute__((target("popcnt"))) void weighted_counts_popcnt(const std::uint64_t* planes, int plane_count,
+                                                              const ViewWord* first, const ViewWord* last,
+                                                              std::uint64_t& seen, std::uint64_t& todo) {
+  weighted_counts(planes, plane_count, first, last, seen, todo);
+}
+WeightedCounts choose_counts() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("popcnt") ? weighted_counts_popcnt : weighted_counts;
+}
 #else
 template <bool kWithTodo>
 WeightedCount choose() {
   return weighted_count<kWithTodo>;
 }
+WeightedCounts choose_counts() { return weighted_counts; }
 #endif
 
 }  // namespace
@@ -71,6 +95,11 @@ WeightedCount choose() {
 std::uint64_t LiveUnitBits::points(const ViewWord* first, const ViewWord* last, bool with_todo) const {
   static const WeightedCount with = choose<true>(), without = choose<false>();
   return (with_todo ? with : without)(plane_.data(), planes_, first, last);
+}
+
+void LiveUnitBits::points(const ViewWord* first, const ViewWord* last, std::uint64_t& seen, std::uint64_t& todo) const {
+  static const WeightedCounts counts = choose_counts();
+  counts(plane_.data(), planes_, first, last, seen, todo);
 }
 
 }  // namespace fcplan

@@ -281,9 +281,10 @@ TEST(LazyCover, EachPickHasTheLargestExactGainOfItsTurn) {
   }
 }
 
-// The cap on evaluations per pick: a pick follows at most cap + batch - 1 new evaluations (the cap
-// is checked between batches), each pick's gain is still its exact gain at its turn, and a cap
-// that is never reached changes nothing.
+// The cap on evaluations per pick: a pick follows at most cap + batch new evaluations (the cap is
+// checked between rounds of evaluations; cap + batch - 1 unless the round that reaches it finds no
+// gain), each pick's gain is still its exact gain at its turn, and a cap that is never reached
+// changes nothing.
 TEST(LazyCover, CapOnEvaluationsPerPickBoundsTheSearchOfEachPick) {
   const OccludedWorld world;
   const SurfaceUnits& units = world.units;
@@ -297,7 +298,7 @@ TEST(LazyCover, CapOnEvaluationsPerPickBoundsTheSearchOfEachPick) {
     free.run(1, stop);
     const int cap = 3;
     // Without a cap the greedy needs more than the cap allows: the check below can fail.
-    ASSERT_GT(free.evaluations(), static_cast<int>(free.picks().size()) * (cap + batch - 1)) << "batch " << batch;
+    ASSERT_GT(free.evaluations(), static_cast<int>(free.picks().size()) * (cap + batch)) << "batch " << batch;
     EXPECT_EQ(free.capped_picks(), 0);
 
     LazyCover capped(visibility, 0.0, batch);
@@ -306,7 +307,7 @@ TEST(LazyCover, CapOnEvaluationsPerPickBoundsTheSearchOfEachPick) {
     capped.run(1, stop);
     ASSERT_GE(capped.covered_points(), stop);
     EXPECT_GT(capped.capped_picks(), 0) << "batch " << batch;
-    EXPECT_LE(capped.evaluations(), static_cast<int>(capped.picks().size()) * (cap + batch - 1)) << "batch " << batch;
+    EXPECT_LE(capped.evaluations(), static_cast<int>(capped.picks().size()) * (cap + batch)) << "batch " << batch;
     std::vector<char> covered(units.size(), 0);
     for (std::size_t k = 0; k < capped.picks().size(); ++k) {
       const std::vector<std::uint64_t> g = exact_gains(seen, world.poses.size(), units, covered);

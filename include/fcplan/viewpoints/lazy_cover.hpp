@@ -10,17 +10,18 @@
 // seen. Every key, bound or gain, is then the points of the uncovered units among them, a few
 // popcounts per word, so bringing a key up to date costs about as much as reading it.
 //
-// An evaluation walks the lines of sight in groups of 16, farthest units first, and stops early
-// once the candidate cannot be the best of its turn: what it has seen plus all it has still to
-// walk is below the best exact gain known once its batch's stale keys are refreshed. It keeps that sum as its key (an
-// upper bound, so the greedy's choices stay exact) and the walks still to do, which it resumes only
-// if it comes back to the top. Most candidates evaluated are never picked, so many of their walks
-// are never made (MBS: 1.5 M walks per run before, 0.83 M with early stops).
+// An evaluation walks the lines of sight in groups of 8, farthest units first (far units are the
+// likeliest to be hidden), and stops as soon as another candidate's turn has come: what it has seen
+// plus all it has still to walk is below every key left in the heap and below the best exact gain
+// known. It keeps that sum as its key (an upper bound, so the greedy's choices stay exact) and the
+// walks still to do, which it resumes only when it is back at the top. The walks thus always go
+// to the candidate with the highest bound, and none goes to one whose bound can already be shown
+// below another's.
 //
-// Work is done in batches of a fixed size from the top of the heap: first the stale keys of the
-// batch, in turn (each costs well under a microsecond), then its evaluations, in parallel (oneTBB).
-// Batch composition and the early stops depend only on the heap, so results never depend on the
-// thread count.
+// Work is done in rounds from the top of the heap: the stale keys met on the way are refreshed in
+// turn (each costs well under a microsecond), and the first `batch` candidates whose fresh key is
+// a bound are evaluated together, in parallel (oneTBB). Rounds and early stops depend only on the
+// heap, so results never depend on the thread count.
 #pragma once
 
 #include <algorithm>
@@ -38,14 +39,17 @@ class LazyCover {
  public:
   // `tolerance`: a candidate is taken once no other's key exceeds its exact gain by more than this
   // share (0: the exact greedy choice; a few percent spare most bound refreshes).
+  // `batch`: candidates evaluated in one round (4 keep two cores busy for no more walks than 1).
   // `stop_early` false: every evaluation walks all its units (what early stops spare, for tests).
-  explicit LazyCover(const VisibilityModel& visibility, double tolerance = 0.0, int batch = 16,
+  explicit LazyCover(const VisibilityModel& visibility, double tolerance = 0.0, int batch = 4,
                      bool stop_early = true);
 
   // A cap on the search for each pick: once `n` candidates have been evaluated since the last
   // pick, the best exact gain known is taken even if some key still exceeds it by more than the
-  // tolerance (0: no cap, the default). Checked between batches, so a pick may follow up to
-  // n + batch - 1 evaluations; it depends only on the heap, never on the thread count.
+  // tolerance (0: no cap, the default). The round of evaluations that reaches the cap walks them
+  // to an exact gain (or below the best known), so a pick follows up to n + batch - 1 evaluations,
+  // and a batch more when that round found nothing to add. It depends only on the heap, never on
+  // the thread count.
   void set_max_evaluations_per_pick(int n) { max_evaluations_ = std::max(0, n); }
 
   // Adds candidates (pose, subspace), their keys bounded against what is covered now.
@@ -108,6 +112,9 @@ class LazyCover {
   std::vector<Candidate> pool_;     // `seen` filled for picks only
   std::vector<State> state_;
   std::vector<std::size_t> first_word_;  // per candidate + 1: its words in words_
+  // Per candidate in part evaluated: its walks in order (word index << 6 | bit) and the next one.
+  std::vector<std::vector<std::uint32_t>> order_;
+  std::vector<std::uint32_t> next_;
   LargeVector<ViewWord> words_;
   std::vector<char> picked_;
   std::vector<std::size_t> stamp_;  // picks made when the key was computed

@@ -39,6 +39,8 @@ class LiveUnitBits {
   // The points of the live units in the words' `seen` sets, and with `todo` too: a candidate's
   // exact gain once it is evaluated, and its upper bound until then.
   std::uint64_t points(const ViewWord* first, const ViewWord* last, bool with_todo) const;
+  // Both in one pass: the points of the live units in `seen`, and those in `todo`.
+  void points(const ViewWord* first, const ViewWord* last, std::uint64_t& seen, std::uint64_t& todo) const;
   // Marks unit u covered (u live).
   void remove(std::uint32_t u);
 
