@@ -111,14 +111,22 @@ bool SurfaceUnits::any_point_within(const std::vector<Vec3>& points, const Vec3&
   Index3 lo, hi;
   if (!cells_overlapping(p - Vec3::Constant(radius_m), p + Vec3::Constant(radius_m), lo, hi)) return false;
   const double r2 = radius_m * radius_m;
+  // Unit by unit: a unit's voxel holds all its points (at least one), so a voxel wholly within the
+  // ball answers yes and one wholly outside it is passed over; only the voxels the sphere cuts
+  // have their points tested. The answer is the points' own, at a cost set by the voxels.
   for (int z = lo.z(); z <= hi.z(); ++z)
     for (int y = lo.y(); y <= hi.y(); ++y)
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const std::size_t c = cell_linear(Index3(x, y, z));
-        if (cell_begin_[c] == cell_begin_[c + 1]) continue;
-        const std::uint32_t from = unit_begin_[cell_begin_[c]], to = unit_begin_[cell_begin_[c + 1]];
-        for (std::uint32_t i = from; i < to; ++i)
-          if ((points[point_order_[i]] - p).squaredNorm() <= r2) return true;
+        for (std::uint32_t u = cell_begin_[c]; u < cell_begin_[c + 1]; ++u) {
+          const Vec3 vmin = origin_ + voxel(u).cast<double>() * resolution_;
+          const Vec3 near = p.cwiseMax(vmin).cwiseMin(vmin + Vec3::Constant(resolution_));
+          if ((near - p).squaredNorm() > r2) continue;
+          const Vec3 far = (p - vmin).cwiseAbs().cwiseMax((p - vmin - Vec3::Constant(resolution_)).cwiseAbs());
+          if (far.squaredNorm() <= r2) return true;
+          for (auto q = points_begin(u); q != points_end(u); ++q)
+            if ((points[*q] - p).squaredNorm() <= r2) return true;
+        }
       }
   return false;
 }

@@ -49,12 +49,13 @@ FrustumTest::FrustumTest(const Camera& camera, const CameraFrame& frame, const V
 
 namespace {
 
-using FrustumBits = std::uint64_t (*)(const FrustumTest&, const double*, const double*, const double*, std::size_t);
+using FrustumBits = std::uint64_t (*)(const FrustumTest&, const double*, const double*, const double*, std::uint32_t,
+                                      std::uint32_t);
 
 std::uint64_t frustum_bits_scalar(const FrustumTest& t, const double* x, const double* y, const double* z,
-                                  std::size_t n) {
+                                  std::uint32_t lo, std::uint32_t hi) {
   std::uint64_t bits = 0;
-  for (std::size_t i = 0; i < n; ++i) bits |= static_cast<std::uint64_t>(t.holds(x[i], y[i], z[i])) << i;
+  for (std::uint32_t i = lo; i < hi; ++i) bits |= static_cast<std::uint64_t>(t.holds(x[i], y[i], z[i])) << (i & 63);
   return bits;
 }
 
@@ -64,10 +65,11 @@ __attribute__((target("avx2"))) inline __m256d dot_avx2(__m256d a, __m256d b, __
   return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a, p), _mm256_mul_pd(b, q)), _mm256_mul_pd(c, r));
 }
 
-// Four points at a time: the same IEEE products and sums as FrustumTest::holds, in the same order
-// (AVX2 without fused multiply-add), so the same answers; a compare mask per test.
+// Four points at a time, in groups aligned to multiples of 4 (so a group never straddles two
+// words), the bits outside [lo, hi) masked off after: the same IEEE products and sums as
+// FrustumTest::holds, in the same order (AVX2 without fused multiply-add), so the same answers.
 __attribute__((target("avx2"))) std::uint64_t frustum_bits_avx2(const FrustumTest& t, const double* x, const double* y,
-                                                                const double* z, std::size_t n) {
+                                                                const double* z, std::uint32_t lo, std::uint32_t hi) {
   const __m256d e0 = _mm256_set1_pd(t.e[0]), e1 = _mm256_set1_pd(t.e[1]), e2 = _mm256_set1_pd(t.e[2]);
   const __m256d f0 = _mm256_set1_pd(t.f[0]), f1 = _mm256_set1_pd(t.f[1]), f2 = _mm256_set1_pd(t.f[2]);
   const __m256d l0 = _mm256_set1_pd(t.l[0]), l1 = _mm256_set1_pd(t.l[1]), l2 = _mm256_set1_pd(t.l[2]);
@@ -75,8 +77,7 @@ __attribute__((target("avx2"))) std::uint64_t frustum_bits_avx2(const FrustumTes
   const __m256d th = _mm256_set1_pd(t.tan_h), tv = _mm256_set1_pd(t.tan_v), r2 = _mm256_set1_pd(t.range_sq);
   const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0);
   std::uint64_t bits = 0;
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
+  for (std::uint32_t i = lo & ~3u; i < hi; i += 4) {
     const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(x + i), e0);
     const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(y + i), e1);
     const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(z + i), e2);
@@ -87,9 +88,10 @@ __attribute__((target("avx2"))) std::uint64_t frustum_bits_avx2(const FrustumTes
     __m256d in = _mm256_and_pd(_mm256_cmp_pd(depth, zero, _CMP_GT_OQ), _mm256_cmp_pd(dist_sq, r2, _CMP_LE_OQ));
     in = _mm256_and_pd(in, _mm256_cmp_pd(side, _mm256_mul_pd(th, depth), _CMP_LE_OQ));
     in = _mm256_and_pd(in, _mm256_cmp_pd(height, _mm256_mul_pd(tv, depth), _CMP_LE_OQ));
-    bits |= static_cast<std::uint64_t>(_mm256_movemask_pd(in)) << i;
+    bits |= static_cast<std::uint64_t>(_mm256_movemask_pd(in)) << (i & 63);
   }
-  return bits | (frustum_bits_scalar(t, x + i, y + i, z + i, n - i) << i);
+  const std::uint32_t n = hi - lo;
+  return bits & ((n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1) << (lo & 63));
 }
 
 FrustumBits choose_frustum_bits() {
@@ -100,23 +102,21 @@ FrustumBits choose_frustum_bits() {
 FrustumBits choose_frustum_bits() { return frustum_bits_scalar; }
 #endif
 
-// Chosen once, at the first call. Not by the loader (target_clones, an ifunc): under
-// ThreadSanitizer the chooser would run before TSan's runtime is up, and the program died before main.
-std::uint64_t frustum_bits(const FrustumTest& t, const double* x, const double* y, const double* z, std::size_t n) {
-  static const FrustumBits chosen = choose_frustum_bits();
-  return chosen(t, x, y, z, n);
-}
-
 }  // namespace
 
-std::uint64_t FrustumTest::bits(const double* x, const double* y, const double* z, std::size_t n) const {
-  return frustum_bits(*this, x, y, z, n);
+std::uint64_t FrustumTest::word_bits(const double* x, const double* y, const double* z, std::uint32_t lo,
+                                     std::uint32_t hi) const {
+  // Chosen once, at the first call. Not by the loader (target_clones, an ifunc): under
+  // ThreadSanitizer the chooser would run before TSan's runtime is up, and the program died before main.
+  static const FrustumBits chosen = choose_frustum_bits();
+  return chosen(*this, x, y, z, lo, hi);
 }
 
 VisibilityModel::VisibilityModel(const std::vector<Vec3>& points, const SurfaceUnits& units,
                                  const SparseOccupancy& occlusion, const Camera& camera, double eye_clearance_m)
     : points_(points), units_(units), occlusion_(occlusion), camera_(camera), eye_clearance_m_(eye_clearance_m) {
   for (std::size_t u = 0; u < units_.size(); ++u) reps_.push_back(points_[units_.rep(u)]);
+  reps_.pad_groups();
 
 }
 
@@ -222,8 +222,7 @@ void VisibilityModel::in_view_words(const Pose& pose, const LiveUnitBits& live, 
       const std::uint64_t range = (hi - lo == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << (hi - lo)) - 1) << (lo & 63);
       const std::uint64_t alive = live.live(w) & range;
       if (alive != 0) {
-        const std::uint64_t bits =
-            (test.bits(reps_.x.data() + lo, reps_.y.data() + lo, reps_.z.data() + lo, hi - lo) << (lo & 63)) & alive;
+        const std::uint64_t bits = test.word_bits(reps_.x.data(), reps_.y.data(), reps_.z.data(), lo, hi) & alive;
         if (bits != 0) {
           if (out.size() > start && out.back().word == w) out.back().todo |= bits;
           else out.push_back(ViewWord{bits, 0, w});

@@ -51,15 +51,20 @@ TEST(FrustumTest, InViewAgreesWithCameraInFrustumPointForPoint) {
       }
       pts.push_back(p);
     }
-    // In runs of 1 to 64 points, so that the four-at-a-time loop and its tail both serve.
-    std::vector<char> mask(pts.size(), 7);
-    for (std::size_t i = 0, n = 1; i < pts.size(); i += n, n = n % 64 + 1) {
-      n = std::min(n, pts.size() - i);
-      const std::uint64_t bits = test.bits(pts.x.data() + i, pts.y.data() + i, pts.z.data() + i, n);
-      for (std::size_t k = 0; k < n; ++k) mask[i + k] = static_cast<char>((bits >> k) & 1u);
-      ASSERT_EQ(n == 64 ? 0u : bits >> n, 0u);
+    // In runs of 1 to 64 points within a word, from any offset, so that groups of 4 meet runs of
+    // every alignment and length.
+    const std::size_t n_points = pts.size();
+    pts.pad_groups();
+    std::vector<char> mask(n_points, 7);
+    for (std::size_t i = 0, n = 1; i < n_points; i += n, n = n % 64 + 1) {
+      n = std::min({n, n_points - i, 64 - i % 64});
+      const auto lo = static_cast<std::uint32_t>(i), hi = static_cast<std::uint32_t>(i + n);
+      const std::uint64_t bits = test.word_bits(pts.x.data(), pts.y.data(), pts.z.data(), lo, hi);
+      for (std::uint32_t k = lo; k < hi; ++k) mask[k] = static_cast<char>((bits >> (k % 64)) & 1u);
+      const std::uint64_t outside = ~((n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1) << (lo % 64));
+      ASSERT_EQ(bits & outside, 0u);
     }
-    for (std::size_t i = 0; i < pts.size(); ++i) {
+    for (std::size_t i = 0; i < n_points; ++i) {
       const Vec3 p(pts.x[i], pts.y[i], pts.z[i]);
       const bool seen = camera.in_frustum(f, eye, p);
       ASSERT_EQ(test.holds(p.x(), p.y(), p.z()), seen) << "pose " << pose << " point " << i;

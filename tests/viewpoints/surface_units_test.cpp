@@ -66,5 +66,36 @@ TEST(SurfaceUnits, NormalsAreTheBruteForceOnesBitForBit) {
   EXPECT_GT(wider, 10);  // the reaches differ: both paths of the growing search are exercised
 }
 
+// Whether any point lies within r of a query, against the brute force over every point: queries
+// near the sheet, on it, far from it and outside the lattice, radii from a voxel to metres, and
+// query points at a cloud point's exact distance r (the test is inclusive).
+TEST(SurfaceUnits, AnyPointWithinIsTheBruteForceAnswer) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> d(0.0, 1.0);
+  std::vector<Vec3> points;
+  for (int k = 0; k < 4000; ++k) {
+    const double x = 10.0 * d(rng), y = 8.0 * d(rng);
+    points.emplace_back(x, y, 1.0 + std::cos(x) * 0.6 + 0.02 * d(rng));
+  }
+  Aabb b{Vec3::Constant(1e9), Vec3::Constant(-1e9)};
+  for (const Vec3& p : points) b.min = b.min.cwiseMin(p), b.max = b.max.cwiseMax(p);
+  const SurfaceUnits units(points, VoxelGrid(b, 0.4, 1.2));
+  int yes = 0, no = 0;
+  for (int q = 0; q < 3000; ++q) {
+    const double r = 0.2 + 4.0 * d(rng);
+    Vec3 p(-3.0 + 16.0 * d(rng), -3.0 + 14.0 * d(rng), -3.0 + 8.0 * d(rng));
+    if (q % 5 == 0) {  // exactly r from a cloud point, along a random direction
+      const Vec3 dir = Vec3(d(rng) - 0.5, d(rng) - 0.5, d(rng) - 0.5).normalized();
+      p = points[rng() % points.size()] + r * dir;
+    }
+    bool expected = false;
+    for (const Vec3& x : points) expected = expected || (x - p).squaredNorm() <= r * r;
+    ASSERT_EQ(units.any_point_within(points, p, r), expected) << "query " << q;
+    (expected ? yes : no) += 1;
+  }
+  EXPECT_GT(yes, 500);
+  EXPECT_GT(no, 500);
+}
+
 }  // namespace
 }  // namespace fcplan

@@ -33,9 +33,11 @@ struct FrustumTest {
     return std::fabs(dx * l[0] + dy * l[1] + dz * l[2]) <= tan_h * depth &&
            std::fabs(dx * u[0] + dy * u[1] + dz * u[2]) <= tan_v * depth;
   }
-  // The points (x[i], y[i], z[i]), i < n <= 64, in view: bit i for point i. Four points at a time
-  // on CPUs with AVX2.
-  std::uint64_t bits(const double* x, const double* y, const double* z, std::size_t n) const;
+  // The points (x[i], y[i], z[i]), lo <= i < hi, in view, where [lo, hi) lies within one 64-point
+  // word: bit i % 64 for point i. Four points at a time on CPUs with AVX2, in groups aligned to 4,
+  // so the arrays must be readable from lo rounded down to hi rounded up to a multiple of 4
+  // (PointArrays::pad_groups).
+  std::uint64_t word_bits(const double* x, const double* y, const double* z, std::uint32_t lo, std::uint32_t hi) const;
 };
 
 // Points as coordinate arrays.
@@ -46,6 +48,10 @@ struct PointArrays {
     x.push_back(p.x());
     y.push_back(p.y());
     z.push_back(p.z());
+  }
+  // Three points more (at the origin), so that groups of 4 from any point on are readable.
+  void pad_groups() {
+    for (int k = 0; k < 3; ++k) push_back(Vec3::Zero());
   }
 };
 
