@@ -24,7 +24,7 @@ void Generator::candidate_pool(const std::vector<char>& include, int spacing, st
     const std::uint32_t u = seeds[k];
     const Vec3& target = points_[units_.rep(u)];
     const Vec3& ray = ray_direction_[u];
-    Vec3 normal = units_.normal(points_, u);
+    Vec3 normal = units_.normal(u);
     if (!ray.isZero() && normal.dot(ray) < 0.0) normal = -normal;
     std::array<Vec3, kPerSeed> directions;
     int n = 0;

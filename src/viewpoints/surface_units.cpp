@@ -59,9 +59,23 @@ SurfaceUnits::SurfaceUnits(const std::vector<Vec3>& points, const VoxelGrid& lat
   }
   unit_begin_.push_back(static_cast<std::uint32_t>(point_order_.size()));
 
-  // The representative: the unit's point nearest its centroid (first in input order on ties).
+  // The representative: the unit's point nearest its centroid (first in input order on ties). The
+  // moments about the voxel's corner, for normals.
   rep_.resize(unit_key_.size());
+  moments_.resize(unit_key_.size());
   for (std::size_t u = 0; u < unit_key_.size(); ++u) {
+    const Vec3 corner = origin_ + voxel(u).cast<double>() * resolution_;
+    Moments& m = moments_[u];
+    for (auto p = points_begin(u); p != points_end(u); ++p) {
+      const Vec3 q = points[*p] - corner;
+      for (int k = 0; k < 3; ++k) m.sum[k] += q[k];
+      m.outer[0] += q.x() * q.x();
+      m.outer[1] += q.x() * q.y();
+      m.outer[2] += q.x() * q.z();
+      m.outer[3] += q.y() * q.y();
+      m.outer[4] += q.y() * q.z();
+      m.outer[5] += q.z() * q.z();
+    }
     Vec3 centroid = Vec3::Zero();
     for (auto p = points_begin(u); p != points_end(u); ++p) centroid += points[*p];
     centroid /= weight(u);
@@ -131,7 +145,7 @@ bool SurfaceUnits::any_point_within(const std::vector<Vec3>& points, const Vec3&
   return false;
 }
 
-Vec3 SurfaceUnits::normal(const std::vector<Vec3>& points, std::size_t u, int reach) const {
+Vec3 SurfaceUnits::normal(std::size_t u, int reach) const {
   const Index3 centre = voxel(u);
   std::array<long, 343> small;  // up to r = 3 without a heap allocation
   std::vector<long> large;
@@ -181,20 +195,26 @@ Vec3 SurfaceUnits::normal(const std::vector<Vec3>& points, std::size_t u, int re
             slot[(static_cast<std::size_t>(oz) * side + oy) * side + ox] = w;
           }
         }
-    // Accumulated voxel by voxel in z, y, x order, as before: the same sums to the last bit.
+    // The units' moments about the centre voxel's corner, voxel by voxel in z, y, x order: a unit's
+    // own are about its corner (small coordinates, so the covariance keeps its digits), moved by
+    // the offset between the corners.
     Vec3 sum = Vec3::Zero();
     Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-    int n = 0;
+    double n = 0.0;
     for (int z = -r; z <= r; ++z)
       for (int y = -r; y <= r; ++y)
         for (int x = -r; x <= r; ++x) {
           const long w = slot[(static_cast<std::size_t>(z + r) * side + (y + r)) * side + (x + r)];
           if (w < 0) continue;
-          for (auto p = points_begin(w); p != points_end(w); ++p) {
-            sum += points[*p];
-            outer += points[*p] * points[*p].transpose();
-            ++n;
-          }
+          const Moments& m = moments_[w];
+          const Vec3 d = Vec3(x, y, z) * resolution_;
+          const Vec3 s(m.sum[0], m.sum[1], m.sum[2]);
+          Eigen::Matrix3d q;
+          q << m.outer[0], m.outer[1], m.outer[2], m.outer[1], m.outer[3], m.outer[4], m.outer[2], m.outer[4], m.outer[5];
+          const double count = weight(w);
+          sum += s + count * d;
+          outer += q + d * s.transpose() + s * d.transpose() + count * d * d.transpose();
+          n += count;
         }
     if (n >= 6 || r > reach) {
       if (n < 3) return Vec3::UnitZ();

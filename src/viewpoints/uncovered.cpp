@@ -23,7 +23,7 @@ UnitAttempt sample_for_unit(const SurfaceUnits& units, const std::vector<Vec3>& 
                             const Vec3& ray_direction, const VisibilityModel& visibility, const SafetyModel& safety,
                             double distance_m) {
   const Vec3& target = points[units.rep(u)];
-  Vec3 normal = units.normal(points, u);
+  Vec3 normal = units.normal(u);
   if (!ray_direction.isZero() && normal.dot(ray_direction) < 0.0) normal = -normal;
   std::vector<Vec3> bases;
   if (!ray_direction.isZero()) bases.push_back(ray_direction);

@@ -1,7 +1,7 @@
 // SurfaceUnits::normal against a brute-force oracle: the least principal axis of the points of
-// the units within `reach` voxels, found voxel by voxel with find() and summed in z, y, x order,
-// must come out bit for bit the same (plans depend on the last bit). Sparse and dense patches,
-// units at the grid's faces and across cell boundaries.
+// the units within `reach` voxels, found voxel by voxel with find() and summed point by point
+// about the centre voxel, must agree to rounding (the normal sums the units' moments). Sparse and
+// dense patches, units at the grid's faces and across cell boundaries, far from the origin.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -15,6 +15,7 @@ namespace {
 
 Vec3 oracle_normal(const SurfaceUnits& units, const std::vector<Vec3>& points, std::size_t u, int reach) {
   const Index3 centre = units.voxel(u);
+  const Vec3 corner = units.origin() + centre.cast<double>() * units.resolution();
   for (int r = reach;; ++r) {
     Vec3 sum = Vec3::Zero();
     Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
@@ -25,8 +26,9 @@ Vec3 oracle_normal(const SurfaceUnits& units, const std::vector<Vec3>& points, s
           const long w = units.find(centre + Index3(x, y, z));
           if (w < 0) continue;
           for (auto p = units.points_begin(w); p != units.points_end(w); ++p) {
-            sum += points[*p];
-            outer += points[*p] * points[*p].transpose();
+            const Vec3 q = points[*p] - corner;
+            sum += q;
+            outer += q * q.transpose();
             ++n;
           }
         }
@@ -40,7 +42,7 @@ Vec3 oracle_normal(const SurfaceUnits& units, const std::vector<Vec3>& points, s
   }
 }
 
-TEST(SurfaceUnits, NormalsAreTheBruteForceOnesBitForBit) {
+TEST(SurfaceUnits, NormalsAreTheBruteForceOnes) {
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> d(0.0, 1.0);
   std::vector<Vec3> points;
@@ -51,6 +53,7 @@ TEST(SurfaceUnits, NormalsAreTheBruteForceOnesBitForBit) {
     points.emplace_back(x, y, 2.0 + std::sin(x) * 0.8 + 0.3 * y + 0.02 * d(rng));
   }
   for (int k = 0; k < 40; ++k) points.emplace_back(12.0 * d(rng), 9.0 * d(rng), 6.0 * d(rng));
+  for (Vec3& p : points) p += Vec3(812.0, -433.0, 57.0);  // far from the origin, as survey frames are
   Aabb b{Vec3::Constant(1e9), Vec3::Constant(-1e9)};
   for (const Vec3& p : points) b.min = b.min.cwiseMin(p), b.max = b.max.cwiseMax(p);
   const VoxelGrid lattice(Aabb{b.min, b.max}, 0.4, 0.0);  // units on the grid's faces too
@@ -59,9 +62,10 @@ TEST(SurfaceUnits, NormalsAreTheBruteForceOnesBitForBit) {
   int wider = 0;
   for (std::size_t u = 0; u < units.size(); ++u)
     for (int reach : {1, 2}) {
-      const Vec3 got = units.normal(points, u, reach), want = oracle_normal(units, points, u, reach);
-      ASSERT_EQ(got, want) << "unit " << u << " reach " << reach;
-      wider += reach == 1 && got != oracle_normal(units, points, u, 2);
+      const Vec3 got = units.normal(u, reach), want = oracle_normal(units, points, u, reach);
+      // Unoriented: the same axis up to its sign.
+      ASSERT_GT(std::abs(got.dot(want)), 1.0 - 1e-9) << "unit " << u << " reach " << reach;
+      wider += reach == 1 && std::abs(got.dot(oracle_normal(units, points, u, 2))) < 1.0 - 1e-9;
     }
   EXPECT_GT(wider, 10);  // the reaches differ: both paths of the growing search are exercised
 }

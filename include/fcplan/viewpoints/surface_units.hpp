@@ -24,6 +24,9 @@ class SurfaceUnits {
   SurfaceUnits(const std::vector<Vec3>& points, const VoxelGrid& lattice);
 
   std::size_t size() const { return rep_.size(); }
+  // The lattice: unit voxel v spans origin + res * [v, v + 1).
+  const Vec3& origin() const { return origin_; }
+  double resolution() const { return resolution_; }
   std::size_t point_count() const { return point_order_.size(); }
   // The cloud point that stands for unit u in visibility tests.
   std::uint32_t rep(std::size_t u) const { return rep_[u]; }
@@ -52,8 +55,9 @@ class SurfaceUnits {
   bool any_point_within(const std::vector<Vec3>& points, const Vec3& p, double radius_m) const;
 
   // A unit normal of the surface at unit u: the least principal axis of the points of the units
-  // within `reach` voxels (grown to reach + 1 when too few points), unoriented.
-  Vec3 normal(const std::vector<Vec3>& points, std::size_t u, int reach = 1) const;
+  // within `reach` voxels (grown to reach + 1 when too few points), unoriented. From the units'
+  // moments: its cost does not grow with the points a unit holds.
+  Vec3 normal(std::size_t u, int reach = 1) const;
 
  private:
   Vec3 origin_ = Vec3::Zero();
@@ -65,6 +69,13 @@ class SurfaceUnits {
   std::vector<std::uint32_t> unit_begin_;   // per unit + 1: first entry of point_order_
   std::vector<std::uint32_t> point_order_;  // cloud point indices grouped by unit
   std::vector<std::uint32_t> rep_;          // per unit: representative cloud point
+  // Per unit: the sum and the sums of products (xx, xy, xz, yy, yz, zz) of its points' offsets
+  // from its voxel's corner.
+  struct Moments {
+    double sum[3] = {0, 0, 0};
+    double outer[6] = {0, 0, 0, 0, 0, 0};
+  };
+  std::vector<Moments> moments_;
 };
 
 }  // namespace fcplan
