@@ -22,8 +22,8 @@ SurfaceUnits::SurfaceUnits(const std::vector<Vec3>& points, const VoxelGrid& lat
   for (int k = 0; k < 3; ++k) cell_dims_[k] = (dims_[k] + kMask) >> kShift;
   const std::size_t cells = static_cast<std::size_t>(cell_dims_.x()) * cell_dims_.y() * cell_dims_.z();
 
-  // Counting sort of the points by cell (points outside the lattice are left out), then by voxel
-  // within each cell, so that units come out numbered cell by cell.
+  // Each point's key: its cell, then its voxel within the cell (points outside the lattice are left
+  // out), so that units come out numbered cell by cell.
   std::vector<std::uint32_t> key(points.size());
   std::vector<std::uint32_t> count(cells + 1, 0);
   constexpr std::uint32_t kOutside = std::numeric_limits<std::uint32_t>::max();
@@ -38,22 +38,32 @@ SurfaceUnits::SurfaceUnits(const std::vector<Vec3>& points, const VoxelGrid& lat
     ++count[c + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
+  // A radix sort: by the voxel within the cell, then (stably) by cell, so that points end up by
+  // cell, by voxel, and in input order within a voxel (the result is deterministic).
+  constexpr std::uint32_t kLocal = 1u << (3 * kShift);
+  std::vector<std::uint32_t> by_local;
+  by_local.reserve(count[cells]);
+  {
+    std::vector<std::uint32_t> start(kLocal + 1, 0);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (key[i] != kOutside) ++start[(key[i] & (kLocal - 1)) + 1];
+    for (std::uint32_t l = 0; l < kLocal; ++l) start[l + 1] += start[l];
+    by_local.resize(count[cells]);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (key[i] != kOutside) by_local[start[key[i] & (kLocal - 1)]++] = static_cast<std::uint32_t>(i);
+  }
   point_order_.resize(count[cells]);
   {
     std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (key[i] != kOutside) point_order_[fill[key[i] >> (3 * kShift)]++] = static_cast<std::uint32_t>(i);
+    for (const std::uint32_t i : by_local) point_order_[fill[key[i] >> (3 * kShift)]++] = i;
   }
   cell_begin_.assign(cells + 1, 0);
   unit_begin_.clear();
   for (std::size_t c = 0; c < cells; ++c) {
-    auto first = point_order_.begin() + count[c], last = point_order_.begin() + count[c + 1];
-    // Stable within a voxel: points keep their input order, so the result is deterministic.
-    std::stable_sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
-    for (auto it = first; it != last; ++it)
-      if (it == first || key[*it] != key[*(it - 1)]) {
-        unit_begin_.push_back(static_cast<std::uint32_t>(it - point_order_.begin()));
-        unit_key_.push_back(key[*it]);
+    for (std::uint32_t k = count[c]; k < count[c + 1]; ++k)
+      if (k == count[c] || key[point_order_[k]] != key[point_order_[k - 1]]) {
+        unit_begin_.push_back(k);
+        unit_key_.push_back(key[point_order_[k]]);
       }
     cell_begin_[c + 1] = static_cast<std::uint32_t>(unit_begin_.size());
   }

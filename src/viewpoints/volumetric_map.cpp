@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "fcplan/geometry/free_components.hpp"
 #include "fcplan/viewpoints/steps.hpp"
@@ -38,21 +39,81 @@ RayOwners ray_owners(std::size_t point_count, const Decomposition& d) {
   return r;
 }
 
-void mark_internal_space(const std::vector<Vec3>& points, const RayOwners& owners, VoxelMap& map) {
-  const VoxelGrid& occupied = map.occupied;
-  LargeVector<std::uint8_t>& internal = map.internal.data();
+namespace {
+
+// traverse_segment's walk from a to b (the same crossings, accumulated the same way, the same
+// guard against rounding), specialised to marking: the voxels before the first occupied one are
+// set in `internal`. Each step moves one linear index by one stride, where the generic walk with
+// its visitor recomputed the index and bounds of every voxel (the 5-million-point MBS casts 5 M
+// of these rays).
+void mark_until_occupied(const VoxelGrid& occupied, std::uint8_t* internal, const Vec3& a, const Vec3& b) {
+  const double res = occupied.resolution();
+  const Vec3 ga = (a - occupied.origin()) / res, gb = (b - occupied.origin()) / res;
+  const Index3& dims = occupied.dims();
+  const long stride[3] = {1, dims.x(), static_cast<long>(dims.x()) * dims.y()};
+  int cur[3], last[3], step[3];
+  double t_max[3], t_delta[3];
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    cur[k] = static_cast<int>(std::floor(ga[k]));
+    last[k] = static_cast<int>(std::floor(gb[k]));
+    const double d = gb[k] - ga[k];
+    if (d > 0) {
+      step[k] = 1;
+      t_delta[k] = 1.0 / d;
+      t_max[k] = (std::floor(ga[k]) + 1.0 - ga[k]) * t_delta[k];
+    } else if (d < 0) {
+      step[k] = -1;
+      t_delta[k] = -1.0 / d;
+      t_max[k] = (ga[k] - std::floor(ga[k])) * t_delta[k];
+    } else {
+      step[k] = 0;
+      t_delta[k] = kInf;
+      t_max[k] = kInf;
+    }
+  }
+  const int n = std::abs(last[0] - cur[0]) + std::abs(last[1] - cur[1]) + std::abs(last[2] - cur[2]);
+  const std::uint8_t* occ = occupied.data().data();
+  const auto inside = [&] {
+    return cur[0] >= 0 && cur[1] >= 0 && cur[2] >= 0 && cur[0] < dims.x() && cur[1] < dims.y() && cur[2] < dims.z();
+  };
+  long index = cur[0] + cur[1] * stride[1] + cur[2] * stride[2];
   // Concurrent rays mark the same voxels; every write stores 1, so relaxed atomic stores give the
   // same set whatever the thread count.
+  const auto visit = [&] {
+    if (!inside()) return true;
+    if (occ[index] != 0) return false;  // the surface: the sampling ray starts here
+    std::atomic_ref<std::uint8_t>(internal[index]).store(1, std::memory_order_relaxed);
+    return true;
+  };
+  if (!visit()) return;
+  for (int i = 0; i < n; ++i) {
+    int k = 0;
+    if (t_max[1] < t_max[k]) k = 1;
+    if (t_max[2] < t_max[k]) k = 2;
+    if (cur[k] == last[k]) {  // never past the last voxel along an axis already reached
+      int alt = -1;
+      for (int j = 0; j < 3; ++j)
+        if (cur[j] != last[j] && (alt < 0 || t_max[j] < t_max[alt])) alt = j;
+      if (alt < 0) break;
+      k = alt;
+    }
+    cur[k] += step[k];
+    index += step[k] * stride[k];
+    t_max[k] += t_delta[k];
+    if (!visit()) return;
+  }
+}
+
+}  // namespace
+
+void mark_internal_space(const std::vector<Vec3>& points, const RayOwners& owners, VoxelMap& map) {
+  const VoxelGrid& occupied = map.occupied;
+  std::uint8_t* internal = map.internal.data().data();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 256), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const int o = owners.owner[i];
-      if (o < 0) continue;
-      traverse_segment(occupied, owners.origin[o], points[i], [&](const Index3& v) {
-        if (!occupied.inside(v)) return true;
-        if (occupied.get(v) != 0) return false;  // the surface: the sampling ray starts here
-        std::atomic_ref<std::uint8_t>(internal[occupied.linear(v)]).store(1, std::memory_order_relaxed);
-        return true;
-      });
+      if (o >= 0) mark_until_occupied(occupied, internal, owners.origin[o], points[i]);
     }
   });
 }

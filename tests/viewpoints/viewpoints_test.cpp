@@ -75,6 +75,48 @@ TEST(Viewpoints, BoxBuildingViewpointsAreOutsideAboveTheGroundAndClear) {
   EXPECT_GT(test::viewpoint_coverage(cloud.points, poses_of(r), config), 90.0);
 }
 
+// The internal space (V-A): the voxels before the first occupied one on each ray from a point's
+// oriented skeleton point, against traverse_segment's own walk of the same rays. Random clouds
+// of boxes and scatter; owners at random, some points without one.
+TEST(Viewpoints, InternalSpaceIsTheVoxelsBeforeTheSurfaceOnEachSamplingRay) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> d(0.0, 1.0);
+  for (int world = 0; world < 4; ++world) {
+    std::vector<Vec3> points;
+    for (int b = 0; b < 3; ++b) {
+      const Vec3 lo(8.0 * d(rng), 8.0 * d(rng), 4.0 * d(rng));
+      scenes::add_box_surface({lo, lo + Vec3(1.0 + 3.0 * d(rng), 1.0 + 3.0 * d(rng), 1.0 + 2.0 * d(rng)), true}, 0.25,
+                              points);
+    }
+    for (int k = 0; k < 300; ++k) points.emplace_back(12.0 * d(rng), 12.0 * d(rng), 7.0 * d(rng));
+    PlannerConfig config;
+    VoxelMap map = build_volumetric_map(points, config);
+    RayOwners owners;
+    owners.owner.assign(points.size(), -1);
+    for (int o = 0; o < 20; ++o) {
+      owners.origin.emplace_back(12.0 * d(rng), 12.0 * d(rng), 7.0 * d(rng));
+      owners.subspace.push_back(0);
+    }
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (rng() % 5 != 0) owners.owner[i] = static_cast<int>(rng() % owners.origin.size());
+    VoxelGrid expected = map.internal;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (owners.owner[i] < 0) continue;
+      traverse_segment(map.occupied, owners.origin[owners.owner[i]], points[i], [&](const Index3& v) {
+        if (!map.occupied.inside(v)) return true;
+        if (map.occupied.get(v) != 0) return false;
+        expected.set(v, 1);
+        return true;
+      });
+    }
+    mark_internal_space(points, owners, map);
+    std::size_t marked = 0;
+    for (auto v : expected.data()) marked += v;
+    ASSERT_GT(marked, 1000u) << "world " << world;
+    EXPECT_EQ(map.internal.data(), expected.data()) << "world " << world;
+  }
+}
+
 // A closed hollow box: its inside is enclosed free space once the map is inflated. The flood from
 // the grid's faces marks exactly the inside as internal and leaves the outside free.
 TEST(Viewpoints, FreeSpaceEnclosedByTheStructureIsMarkedInternal) {
