@@ -135,17 +135,25 @@ bool SurfaceUnits::any_point_within(const std::vector<Vec3>& points, const Vec3&
   Index3 lo, hi;
   if (!cells_overlapping(p - Vec3::Constant(radius_m), p + Vec3::Constant(radius_m), lo, hi)) return false;
   const double r2 = radius_m * radius_m;
-  // Unit by unit: a unit's voxel holds all its points (at least one), so a voxel wholly within the
-  // ball answers yes and one wholly outside it is passed over; only the voxels the sphere cuts
-  // have their points tested. The answer is the points' own, at a cost set by the voxels.
-  for (int z = lo.z(); z <= hi.z(); ++z)
-    for (int y = lo.y(); y <= hi.y(); ++y)
-      for (int x = lo.x(); x <= hi.x(); ++x) {
-        const std::size_t c = cell_linear(Index3(x, y, z));
+  const auto nearest_sq = [&](const Vec3& bmin, double side) {
+    return (p.cwiseMax(bmin).cwiseMin(bmin + Vec3::Constant(side)) - p).squaredNorm();
+  };
+  // Cell by cell, then unit by unit: a unit's voxel holds all its points (at least one), so a voxel
+  // wholly within the ball answers yes and one wholly outside it is passed over; only the voxels
+  // the sphere cuts have their points tested. The answer is the points' own, at a cost set by the
+  // voxels.
+  for (int cz = lo.z(); cz <= hi.z(); ++cz)
+    for (int cy = lo.y(); cy <= hi.y(); ++cy)
+      for (int cx = lo.x(); cx <= hi.x(); ++cx) {
+        const Index3 cell(cx, cy, cz);
+        const std::size_t c = cell_linear(cell);
+        if (cell_begin_[c] == cell_begin_[c + 1] || nearest_sq(cell_min(cell), cell_size()) > r2) continue;
         for (std::uint32_t u = cell_begin_[c]; u < cell_begin_[c + 1]; ++u) {
-          const Vec3 vmin = origin_ + voxel(u).cast<double>() * resolution_;
-          const Vec3 near = p.cwiseMax(vmin).cwiseMin(vmin + Vec3::Constant(resolution_));
-          if ((near - p).squaredNorm() > r2) continue;
+          const std::uint32_t local = unit_key_[u] & ((1u << (3 * kShift)) - 1);
+          const Index3 v((cx << kShift) | static_cast<int>(local & kMask), (cy << kShift) | static_cast<int>((local >> kShift) & kMask),
+                         (cz << kShift) | static_cast<int>(local >> (2 * kShift)));
+          const Vec3 vmin = origin_ + v.cast<double>() * resolution_;
+          if (nearest_sq(vmin, resolution_) > r2) continue;
           const Vec3 far = (p - vmin).cwiseAbs().cwiseMax((p - vmin - Vec3::Constant(resolution_)).cwiseAbs());
           if (far.squaredNorm() <= r2) return true;
           for (auto q = points_begin(u); q != points_end(u); ++q)

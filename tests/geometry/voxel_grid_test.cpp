@@ -74,6 +74,27 @@ TEST(VoxelGrid, InflationIsConservative) {
   EXPECT_EQ(g.inflated(0.5).get(Index3(7, 7, 5)), 0);
 }
 
+// The drone radius at 0.4 m inflates by the whole 3 x 3 x 3 cube: the box dilation against brute
+// force on random grids, voxels on the faces and values other than 1 kept as they are.
+TEST(VoxelGrid, CubeInflationIsTheBruteForceDilation) {
+  std::mt19937 rng(19);
+  for (int world = 0; world < 5; ++world) {
+    VoxelGrid g(Aabb{Vec3::Zero(), Vec3(4.9 + world, 4.1, 3.3)}, 0.4, 0.0);
+    for (auto& v : g.data()) v = rng() % 100 < 4 ? static_cast<std::uint8_t>(1 + rng() % 2) : 0;
+    const VoxelGrid inf = g.inflated(0.3);
+    const Index3 d = g.dims();
+    for (int z = 0; z < d.z(); ++z)
+      for (int y = 0; y < d.y(); ++y)
+        for (int x = 0; x < d.x(); ++x) {
+          const Index3 c(x, y, z);
+          std::uint8_t expected = g.get(c);
+          for (int k = 0; k < 27 && expected == 0; ++k)
+            if (g.get(c + Index3(k % 3 - 1, k / 3 % 3 - 1, k / 9 - 1)) != 0) expected = 1;
+          ASSERT_EQ(inf.get(c), expected) << world << " " << x << " " << y << " " << z;
+        }
+  }
+}
+
 TEST(KdTree, MatchesBruteForce) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-10, 10);
