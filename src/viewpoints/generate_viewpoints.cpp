@@ -17,11 +17,11 @@ namespace fcplan {
 namespace detail {
 
 Generator::Generator(const std::vector<Vec3>& points, const Decomposition& decomposition, const PlannerConfig& config,
-                     VoxelMap& map, const RayOwners& owners)
+                     VoxelMap& map, const RayOwners& owners, SurfaceUnits units)
     : points_(points),
       config_(config),
       owners_(owners),
-      units_(points, map.occupied),
+      units_(std::move(units)),
       occlusion_(SparseOccupancy::of_points(points, config.eval.voxel_m)),
       camera_(config.camera),
       visibility_(points, units_, occlusion_, camera_, config.viewpoints.min_clearance_m),
@@ -142,10 +142,11 @@ ViewpointResult generate_viewpoints(const SurfaceCloud& cloud, const Decompositi
   ViewpointResult out;
   out.map = build_volumetric_map(cloud.points, config);
   const RayOwners owners = ray_owners(cloud.points.size(), decomposition.decomposition);
-  mark_internal_space(cloud.points, owners, out.map);
+  SurfaceUnits units(cloud.points, out.map.occupied);
+  mark_internal_space(cloud.points, units, owners, out.map);
   out.enclosed_voxels = mark_enclosed_space(out.map, config.scene.flight_floor_m());
   out.map_time_ms = detail::ms_since(start);
-  detail::Generator generator(cloud.points, decomposition.decomposition, config, out.map, owners);
+  detail::Generator generator(cloud.points, decomposition.decomposition, config, out.map, owners, std::move(units));
   if (config.viewpoints.method == "paper") generator.run_paper(out);
   else generator.run_greedy(out);
   out.time_ms = detail::ms_since(start) - out.map_time_ms;

@@ -20,7 +20,7 @@ inline double ms_since(Clock::time_point t) {
 class Generator {
  public:
   Generator(const std::vector<Vec3>& points, const Decomposition& decomposition, const PlannerConfig& config,
-            VoxelMap& map, const RayOwners& owners);
+            VoxelMap& map, const RayOwners& owners, SurfaceUnits units);
 
   // The paper's V-C: assignment, gravitation, re-sampling of what stays uncovered (paper_flow.cpp).
   void run_paper(ViewpointResult& out);

@@ -107,13 +107,20 @@ void mark_until_occupied(const VoxelGrid& occupied, std::uint8_t* internal, cons
 
 }  // namespace
 
-void mark_internal_space(const std::vector<Vec3>& points, const RayOwners& owners, VoxelMap& map) {
+void mark_internal_space(const std::vector<Vec3>& points, const SurfaceUnits& units, const RayOwners& owners,
+                         VoxelMap& map) {
   const VoxelGrid& occupied = map.occupied;
   std::uint8_t* internal = map.internal.data().data();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 256), [&](const auto& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const int o = owners.owner[i];
-      if (o >= 0) mark_until_occupied(occupied, internal, owners.origin[o], points[i]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, units.size(), 64), [&](const auto& r) {
+    std::vector<int> cast;  // the owners of this unit's points already cast to
+    for (std::size_t u = r.begin(); u != r.end(); ++u) {
+      cast.clear();
+      for (auto p = units.points_begin(u); p != units.points_end(u); ++p) {
+        const int o = owners.owner[*p];
+        if (o < 0 || std::find(cast.begin(), cast.end(), o) != cast.end()) continue;
+        cast.push_back(o);
+        mark_until_occupied(occupied, internal, owners.origin[o], points[*p]);
+      }
     }
   });
 }

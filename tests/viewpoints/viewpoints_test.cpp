@@ -75,9 +75,10 @@ TEST(Viewpoints, BoxBuildingViewpointsAreOutsideAboveTheGroundAndClear) {
   EXPECT_GT(test::viewpoint_coverage(cloud.points, poses_of(r), config), 90.0);
 }
 
-// The internal space (V-A): the voxels before the first occupied one on each ray from a point's
-// oriented skeleton point, against traverse_segment's own walk of the same rays. Random clouds
-// of boxes and scatter; owners at random, some points without one.
+// The internal space (V-A): the voxels before the first occupied one on the ray from each oriented
+// skeleton point to the first point of each surface unit allocated to it, against
+// traverse_segment's own walk of the same rays. Random clouds of boxes and scatter, several points
+// a unit; owners at random, some points without one.
 TEST(Viewpoints, InternalSpaceIsTheVoxelsBeforeTheSurfaceOnEachSamplingRay) {
   std::mt19937_64 rng(41);
   std::uniform_real_distribution<double> d(0.0, 1.0);
@@ -99,17 +100,22 @@ TEST(Viewpoints, InternalSpaceIsTheVoxelsBeforeTheSurfaceOnEachSamplingRay) {
     }
     for (std::size_t i = 0; i < points.size(); ++i)
       if (rng() % 5 != 0) owners.owner[i] = static_cast<int>(rng() % owners.origin.size());
+    const SurfaceUnits units(points, map.occupied);
     VoxelGrid expected = map.internal;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      if (owners.owner[i] < 0) continue;
-      traverse_segment(map.occupied, owners.origin[owners.owner[i]], points[i], [&](const Index3& v) {
-        if (!map.occupied.inside(v)) return true;
-        if (map.occupied.get(v) != 0) return false;
-        expected.set(v, 1);
-        return true;
-      });
-    }
-    mark_internal_space(points, owners, map);
+    for (std::size_t u = 0; u < units.size(); ++u)
+      for (auto p = units.points_begin(u); p != units.points_end(u); ++p) {
+        const int o = owners.owner[*p];
+        bool first = o >= 0;  // the unit's first point with this owner
+        for (auto q = units.points_begin(u); q != p && first; ++q) first = owners.owner[*q] != o;
+        if (!first) continue;
+        traverse_segment(map.occupied, owners.origin[o], points[*p], [&](const Index3& v) {
+          if (!map.occupied.inside(v)) return true;
+          if (map.occupied.get(v) != 0) return false;
+          expected.set(v, 1);
+          return true;
+        });
+      }
+    mark_internal_space(points, units, owners, map);
     std::size_t marked = 0;
     for (auto v : expected.data()) marked += v;
     ASSERT_GT(marked, 1000u) << "world " << world;

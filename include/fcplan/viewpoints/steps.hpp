@@ -30,9 +30,14 @@ struct RayOwners {
 };
 RayOwners ray_owners(std::size_t point_count, const Decomposition& decomposition);
 
-// Casts a ray from each oriented point to each of its allocated points and marks the map voxels
-// before the first occupied one as internal (V-A). Runs on all cores; the result is a set union.
-void mark_internal_space(const std::vector<Vec3>& points, const RayOwners& owners, VoxelMap& map);
+// Casts a ray from each oriented point to its allocated points and marks the map voxels before
+// the first occupied one as internal (V-A): one ray per surface unit and oriented point, to the
+// first of the unit's points allocated to it (`units` on the map's lattice). Rays to the points of
+// one 0.4 m voxel from one origin cross the same voxels but near their ends, which the drone's
+// inflation covers; the 5-million-point MBS holds ~66 points a voxel. Runs on all cores; the result
+// is a set union.
+void mark_internal_space(const std::vector<Vec3>& points, const SurfaceUnits& units, const RayOwners& owners,
+                         VoxelMap& map);
 
 // Marks as internal every free voxel (neither inflated nor internal) that the free space outside
 // the grid cannot reach through face-adjacent free voxels: pockets enclosed by the inflated
