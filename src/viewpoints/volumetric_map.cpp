@@ -17,10 +17,11 @@ VoxelMap build_volumetric_map(const std::vector<Vec3>& points, const PlannerConf
   // Padding: the inflation must fit inside the grid around the outermost points.
   const double padding = std::ceil(inflation / res + 1.0) * res;
   VoxelMap map;
-  map.occupied = VoxelGrid(bounds_of(points), res, padding);
+  const Aabb bounds = bounds_of(points);
+  map.occupied = VoxelGrid(bounds, res, padding);
   map.occupied.mark_points(points, 1);
   map.inflated = map.occupied.inflated(inflation);
-  map.internal = VoxelGrid(bounds_of(points), res, padding);
+  map.internal = VoxelGrid(bounds, res, padding);
   return map;
 }
 

@@ -33,9 +33,13 @@ class SparseOccupancy {
   std::size_t brick_count() const { return bricks_.size(); }
 
   Index3 index_of(const Vec3& p) const {
+    // floor by an integer conversion, as VoxelGrid::index_of (no rounding instruction on x86-64).
     const Vec3 g = (p - origin_) / resolution_;
-    return {static_cast<int>(std::floor(g.x())), static_cast<int>(std::floor(g.y())),
-            static_cast<int>(std::floor(g.z()))};
+    const auto down = [](double x) {
+      const int i = static_cast<int>(x);
+      return i - (x < i);
+    };
+    return {down(g.x()), down(g.y()), down(g.z())};
   }
   bool inside(const Index3& i) const {
     return i.x() >= 0 && i.y() >= 0 && i.z() >= 0 && i.x() < dims_.x() && i.y() < dims_.y() && i.z() < dims_.z();
