@@ -37,6 +37,12 @@ class OccupancyBits {
   }
   std::size_t occupied() const;
 
+  // line_of_sight (geometry/visibility.hpp) on these bits: the same walk, voxel for voxel
+  // (traverse_segment's crossings, accumulated the same way, from the point toward the eye), with
+  // the indices kept in plain integers. The coverage metric makes one such walk per point a pose
+  // might see until some pose sees it: on the 5-million-point MBS, most of its time.
+  bool line_of_sight(const Vec3& eye, const Vec3& point) const;
+
  private:
   std::size_t brick_of(const Index3& i) const {
     return (static_cast<std::size_t>(i.z() >> 2) * bricks_.y() + static_cast<std::size_t>(i.y() >> 2)) * bricks_.x() +

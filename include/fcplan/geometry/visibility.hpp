@@ -8,6 +8,8 @@
 // over either, so there is one visibility model whichever storage a stage picks.
 #pragma once
 
+#include <type_traits>
+
 #include "fcplan/core/camera.hpp"
 #include "fcplan/geometry/voxel_grid.hpp"
 
@@ -26,23 +28,28 @@ VoxelGrid occupancy_grid(const std::vector<Vec3>& points, double resolution_m);
 // structure it belongs to, a few voxels away, so the walk stops early; from the eye it would first
 // cross metres of free space. The voxels tested are the same either way (up to a segment passing
 // exactly through a voxel edge or corner, where the traversal's tie rule picks one neighbour).
+class OccupancyBits;
 template <class Occupancy>
 bool line_of_sight(const Occupancy& occupancy, const Vec3& eye, const Vec3& point) {
-  const Index3 target = occupancy.index_of(point);
-  bool blocked = false;
-  bool in_block = true;
-  traverse_segment(occupancy, point, eye, [&](const Index3& v) {
-    // The block is convex and holds the segment's end, so once the walk has left it, it never
-    // comes back: only the voxels after that occlude.
-    if (in_block && (v - target).cwiseAbs().maxCoeff() <= 1) return true;
-    in_block = false;
-    if (occupancy.get(v) != 0) {
-      blocked = true;
-      return false;
-    }
-    return true;
-  });
-  return !blocked;
+  if constexpr (std::is_same_v<Occupancy, OccupancyBits>) {
+    return occupancy.line_of_sight(eye, point);  // the same walk, in plain integers
+  } else {
+    const Index3 target = occupancy.index_of(point);
+    bool blocked = false;
+    bool in_block = true;
+    traverse_segment(occupancy, point, eye, [&](const Index3& v) {
+      // The block is convex and holds the segment's end, so once the walk has left it, it never
+      // comes back: only the voxels after that occlude.
+      if (in_block && (v - target).cwiseAbs().maxCoeff() <= 1) return true;
+      in_block = false;
+      if (occupancy.get(v) != 0) {
+        blocked = true;
+        return false;
+      }
+      return true;
+    });
+    return !blocked;
+  }
 }
 
 // Frustum, range and occlusion together: the coverage metric's "seen".
