@@ -67,35 +67,30 @@ VoxelGrid VoxelGrid::inflated(double radius_m) const {
         }
   if (offsets.size() == static_cast<std::size_t>((2 * r + 1) * (2 * r + 1) * (2 * r + 1))) {
     // The whole cube (a radius under one voxel and a half, the drone's at 0.4 m): a box dilation,
-    // one pass per axis over whole rows, instead of the cube's offsets set around every voxel.
-    const std::size_t nx = dims_.x(), ny = dims_.y(), nz = dims_.z(), plane = nx * ny;
+    // one pass per axis over the flat array (neighbours at a stride: loops that vectorise), instead
+    // of the cube's offsets set around every voxel.
+    const long nx = dims_.x(), ny = dims_.y(), nz = dims_.z();
+    const long strides[3] = {1, nx, nx * ny}, extents[3] = {nx, ny, nz};
+    const long n = static_cast<long>(data_.size());
     std::vector<std::uint8_t> a(data_.size()), b(data_.size());
-    for (std::size_t k = 0; k < data_.size(); ++k) a[k] = data_[k] != 0;
-    for (std::size_t row = 0; row < ny * nz; ++row)  // along x
-      for (std::size_t x = 0; x < nx; ++x) {
-        std::uint8_t v = 0;
-        for (std::size_t q = x > static_cast<std::size_t>(r) ? x - r : 0; q <= std::min(nx - 1, x + r); ++q) v |= a[row * nx + q];
-        b[row * nx + x] = v;
-      }
-    for (std::size_t z = 0; z < nz; ++z)  // along y, row by row
-      for (std::size_t y = 0; y < ny; ++y) {
-        std::uint8_t* dst = a.data() + z * plane + y * nx;
-        std::fill(dst, dst + nx, std::uint8_t{0});
-        for (std::size_t q = y > static_cast<std::size_t>(r) ? y - r : 0; q <= std::min(ny - 1, y + r); ++q) {
-          const std::uint8_t* src = b.data() + z * plane + q * nx;
-          for (std::size_t x = 0; x < nx; ++x) dst[x] |= src[x];
+    for (long k = 0; k < n; ++k) a[k] = data_[k] != 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      // The array as blocks of `extent` lines of `s` voxels along the axis: within a block, a line
+      // takes the ones `d` lines before and after it, two contiguous ranges.
+      const long s = strides[axis], extent = extents[axis], block = s * extent;
+      std::copy(a.begin(), a.end(), b.begin());
+      for (long d = 1; d <= r && d < extent; ++d)
+        for (long base = 0; base < n; base += block) {
+          std::uint8_t* const out_block = b.data() + base;
+          const std::uint8_t* const in_block = a.data() + base;
+          const long length = (extent - d) * s, off = d * s;
+          for (long k = 0; k < length; ++k) out_block[k + off] |= in_block[k];
+          for (long k = 0; k < length; ++k) out_block[k] |= in_block[k + off];
         }
-      }
-    for (std::size_t z = 0; z < nz; ++z) {  // along z, plane by plane
-      std::uint8_t* dst = b.data() + z * plane;
-      std::fill(dst, dst + plane, std::uint8_t{0});
-      for (std::size_t q = z > static_cast<std::size_t>(r) ? z - r : 0; q <= std::min(nz - 1, z + r); ++q) {
-        const std::uint8_t* src = a.data() + q * plane;
-        for (std::size_t k = 0; k < plane; ++k) dst[k] |= src[k];
-      }
+      a.swap(b);
     }
-    for (std::size_t k = 0; k < data_.size(); ++k)
-      if (out.data_[k] == 0) out.data_[k] = b[k];
+    for (long k = 0; k < n; ++k)
+      if (out.data_[k] == 0) out.data_[k] = a[k];
     return out;
   }
   for (std::size_t k = 0; k < data_.size(); ++k) {
