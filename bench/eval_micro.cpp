@@ -9,7 +9,8 @@
 #include "fcplan/eval/coverage_model.hpp"
 #include "fcplan/eval/evaluate.hpp"
 #include "fcplan/geometry/kdtree.hpp"
-#include "fcplan/geometry/occupancy_bits.hpp"
+#include "fcplan/geometry/sight_walk.hpp"
+#include "fcplan/geometry/sparse_occupancy.hpp"
 #include "fcplan/geometry/visibility.hpp"
 #include "fcplan/io/cloud_io.hpp"
 #include "fcplan/io/plan_files.hpp"
@@ -48,7 +49,7 @@ std::vector<Pose> poses_around(std::size_t n) {
 }
 
 void BM_VoxelTraversal10m(benchmark::State& state) {
-  const OccupancyBits occ(tower(), 0.2);
+  const VoxelGrid occ = occupancy_grid(tower(), 0.2);
   std::mt19937_64 rng(1);
   std::size_t voxels = 0;
   for (auto _ : state) {
@@ -65,11 +66,11 @@ BENCHMARK(BM_VoxelTraversal10m);
 
 void BM_LineOfSight(benchmark::State& state) {
   const auto& pts = tower();
-  const OccupancyBits occ(pts, 0.2);
+  const SparseOccupancy occ = SparseOccupancy::of_points(pts, 0.2);
   const std::vector<Pose> poses = poses_around(64);
   std::mt19937_64 rng(2);
   std::size_t seen = 0;
-  for (auto _ : state) seen += line_of_sight(occ, poses[rng() % poses.size()].position, pts[rng() % pts.size()]);
+  for (auto _ : state) seen += line_of_sight_from_target(occ, poses[rng() % poses.size()].position, pts[rng() % pts.size()]);
   benchmark::DoNotOptimize(seen);
 }
 BENCHMARK(BM_LineOfSight);

@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "fcplan/core/error.hpp"
+#include "fcplan/geometry/sight_walk.hpp"
 #include "fcplan/geometry/visibility.hpp"
 
 namespace fcplan::eval {
@@ -39,7 +40,7 @@ CoverageModel::CoverageModel(const std::vector<Vec3>& cloud, const CameraConfig&
   for (std::size_t i = 0; i < cloud_.size(); ++i)
     if (!cloud_[i].allFinite())
       throw InputError("evaluation cloud point " + std::to_string(i) + " has a NaN or infinite coordinate; drop such points");
-  occupancy_ = OccupancyBits(cloud_, voxel_m);
+  occupancy_ = SparseOccupancy::of_points(cloud_, voxel_m);
   buckets_ = VoxelGrid(bounds_of(cloud_), bucket_size(voxel_m, camera_.max_range()), 0.0);
   // Counting sort of the points by bucket (stable: ascending point index within a bucket).
   bucket_start_.assign(buckets_.size() + 1, 0);
@@ -52,6 +53,10 @@ CoverageModel::CoverageModel(const std::vector<Vec3>& cloud, const CameraConfig&
   bucket_points_.resize(cloud_.size());
   std::vector<std::uint32_t> fill(bucket_start_.begin(), bucket_start_.end() - 1);
   for (std::size_t i = 0; i < cloud_.size(); ++i) bucket_points_[fill[bucket_of[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+bool CoverageModel::sees(const CameraFrame& frame, const Vec3& eye, const Vec3& point) const {
+  return camera_.in_frustum(frame, eye, point) && line_of_sight_from_target(occupancy_, eye, point);
 }
 
 template <class Visit>
@@ -103,7 +108,7 @@ std::vector<int> CoverageModel::first_seeing_pose(const std::vector<Pose>& poses
     for_each_candidate(frame, pose.position, [&](std::uint32_t i) {
       // Skipped when an earlier pose already saw it: this pose cannot be the first.
       if (first[i].load(std::memory_order_relaxed) <= id) return;
-      if (sees(camera_, frame, pose.position, occupancy_, cloud_[i])) atomic_min(first[i], id);
+      if (sees(frame, pose.position, cloud_[i])) atomic_min(first[i], id);
     });
   });
   std::vector<int> out(cloud_.size());
@@ -119,7 +124,7 @@ std::vector<std::uint32_t> CoverageModel::visible_from(const Pose& pose) const {
   if (!finite(pose)) return out;
   const CameraFrame frame = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
   for_each_candidate(frame, pose.position, [&](std::uint32_t i) {
-    if (sees(camera_, frame, pose.position, occupancy_, cloud_[i])) out.push_back(i);
+    if (sees(frame, pose.position, cloud_[i])) out.push_back(i);
   });
   std::sort(out.begin(), out.end());
   return out;

@@ -1,11 +1,12 @@
-// The occlusion half of the visibility model: the world-aligned occupancy (bytes and bits hold the
-// same voxels) and line_of_sight against brute-force sampling of the segment.
+// The occlusion half of the visibility model: the world-aligned occupancy and line_of_sight against
+// brute-force sampling of the segment, and the bit bricks' walk (the metric's) against both.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "fcplan/geometry/occupancy_bits.hpp"
+#include "fcplan/geometry/sight_walk.hpp"
+#include "fcplan/geometry/sparse_occupancy.hpp"
 #include "fcplan/geometry/visibility.hpp"
 
 namespace fcplan {
@@ -38,26 +39,6 @@ TEST(Occupancy, GridIsAlignedToTheWorldOrigin) {
   }
 }
 
-TEST(Occupancy, BitsHoldTheSameVoxelsAsTheByteGrid) {
-  std::mt19937_64 rng(3);
-  for (double res : {0.2, 0.37, 1.0}) {
-    const std::vector<Vec3> cloud = random_cloud(rng, 3000, -6.3, 4.1);
-    const VoxelGrid bytes = occupancy_grid(cloud, res);
-    const OccupancyBits bits(cloud, res);
-    EXPECT_EQ(bits.origin(), bytes.origin());
-    std::size_t occupied = 0;
-    for (int z = -2; z < bytes.dims().z() + 2; ++z)
-      for (int y = -2; y < bytes.dims().y() + 2; ++y)
-        for (int x = -2; x < bytes.dims().x() + 2; ++x) {
-          const Index3 i(x, y, z);
-          ASSERT_EQ(bits.get(i), bytes.get(i)) << "res " << res << " voxel " << i.transpose();
-          occupied += bytes.get(i);
-        }
-    EXPECT_EQ(bits.occupied(), occupied);
-    for (const Vec3& p : cloud) ASSERT_EQ(bits.index_of(p), bytes.index_of(p));
-  }
-}
-
 // Oracle: the segment sampled densely; blocked when a sample lands in an occupied voxel outside
 // the target's 3x3x3 block.
 bool sampled_line_of_sight(const VoxelGrid& occ, const Vec3& eye, const Vec3& point) {
@@ -74,14 +55,14 @@ TEST(Occupancy, LineOfSightMatchesDenseSampling) {
   std::mt19937_64 rng(17);
   const std::vector<Vec3> cloud = random_cloud(rng, 400, -3, 3);  // a sparse random occluder field
   const VoxelGrid bytes = occupancy_grid(cloud, 0.2);
-  const OccupancyBits bits(cloud, 0.2);
+  const SparseOccupancy bits = SparseOccupancy::of_points(cloud, 0.2);
   int mismatches = 0, blocked = 0;
   const int trials = 600;
   for (int t = 0; t < trials; ++t) {
     const Vec3 eye(uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5));
     const Vec3 point = cloud[static_cast<std::size_t>(rng() % cloud.size())];
     const bool got = line_of_sight(bytes, eye, point);
-    ASSERT_EQ(line_of_sight(bits, eye, point), got);  // the two storages agree exactly
+    ASSERT_EQ(line_of_sight_from_target(bits, eye, point), got);  // the two walks agree exactly
     mismatches += got != sampled_line_of_sight(bytes, eye, point) ? 1 : 0;
     blocked += got ? 0 : 1;
   }
@@ -93,9 +74,12 @@ TEST(Occupancy, LineOfSightMatchesDenseSampling) {
 
 TEST(Occupancy, AnEyeInsideTheTargetsBlockAlwaysSees) {
   const std::vector<Vec3> cloud = {Vec3(1.1, 1.1, 1.1), Vec3(1.3, 1.1, 1.1), Vec3(1.5, 1.1, 1.1)};
-  const OccupancyBits bits(cloud, 0.2);
-  EXPECT_TRUE(line_of_sight(bits, Vec3(1.31, 1.12, 1.1), cloud[0]));
-  EXPECT_FALSE(line_of_sight(bits, Vec3(1.9, 1.1, 1.1), Vec3(0.7, 1.1, 1.1)));  // the row occludes
+  const VoxelGrid bytes = occupancy_grid(cloud, 0.2);
+  const SparseOccupancy bits = SparseOccupancy::of_points(cloud, 0.2);
+  EXPECT_TRUE(line_of_sight(bytes, Vec3(1.31, 1.12, 1.1), cloud[0]));
+  EXPECT_FALSE(line_of_sight(bytes, Vec3(1.9, 1.1, 1.1), Vec3(0.7, 1.1, 1.1)));  // the row occludes
+  EXPECT_TRUE(line_of_sight_from_target(bits, Vec3(1.31, 1.12, 1.1), cloud[0]));
+  EXPECT_FALSE(line_of_sight_from_target(bits, Vec3(1.9, 1.1, 1.1), Vec3(0.7, 1.1, 1.1)));
 }
 
 }  // namespace

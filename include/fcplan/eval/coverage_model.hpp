@@ -4,8 +4,9 @@
 // every point and pose:
 //  - frustum culling: the points are bucketed in a coarse grid; a pose looks only at the buckets
 //    whose box meets its view pyramid (four side planes, the image plane through the eye, the range);
-//  - occlusion: one voxel traversal per surviving point, stopping at the first occluder, over the
-//    occupancy stored as bits (the same voxels as occupancy_grid, 8 times less memory to fault in);
+//  - occlusion: one walk per surviving point, from the point toward the eye, stopping at the first
+//    occluder, over the occupancy stored as bit bricks (SparseOccupancy, the same voxels as
+//    occupancy_grid), jumping the free boxes between them (geometry/sight_walk.hpp);
 //  - already-seen points are skipped: a pose tests a point only when no earlier pose has seen it;
 //  - the poses are spread over cores with oneTBB. The per-point result (the first pose that sees the
 //    point) is an atomic minimum, so it is exactly the same for any thread count or schedule.
@@ -16,7 +17,7 @@
 #include <vector>
 
 #include "fcplan/core/camera.hpp"
-#include "fcplan/geometry/occupancy_bits.hpp"
+#include "fcplan/geometry/sparse_occupancy.hpp"
 #include "fcplan/geometry/voxel_grid.hpp"
 
 namespace fcplan::eval {
@@ -29,7 +30,6 @@ class CoverageModel {
 
   std::size_t size() const { return cloud_.size(); }
   const Camera& camera() const { return camera_; }
-  const OccupancyBits& occupancy() const { return occupancy_; }
 
   // Per cloud point, the index of the first of `poses` (in the given order) that sees it, or -1.
   // Poses with a non-finite field see nothing.
@@ -39,12 +39,14 @@ class CoverageModel {
   std::vector<std::uint32_t> visible_from(const Pose& pose) const;
 
  private:
+  // The metric's "seen" (geometry/visibility.hpp sees) on the model's occupancy.
+  bool sees(const CameraFrame& frame, const Vec3& eye, const Vec3& point) const;
   // Calls visit(point index) for each point that may be in the pose's frustum (bucket culling).
   template <class Visit> void for_each_candidate(const CameraFrame& frame, const Vec3& eye, Visit&& visit) const;
 
   std::vector<Vec3> cloud_;
   Camera camera_;
-  OccupancyBits occupancy_;
+  SparseOccupancy occupancy_;
   // Buckets: a coarse grid (the geometry only) and, per bucket, its points in CSR order.
   VoxelGrid buckets_;
   std::vector<std::uint32_t> bucket_start_;  // size = buckets + 1

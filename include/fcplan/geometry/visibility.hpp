@@ -3,12 +3,10 @@
 // origin: boundaries at multiples of the resolution) that contain cloud points;
 // the voxels within one voxel of the target point's own voxel (its 26-neighbourhood) do not occlude,
 // so a point is not hidden by the surface it lies on.
-// The occupancy may be stored as bytes (VoxelGrid, from occupancy_grid) or as bits (OccupancyBits,
-// geometry/occupancy_bits.hpp): both hold the same voxels, and line_of_sight / sees are one template
-// over either, so there is one visibility model whichever storage a stage picks.
+// This is the reference walk over a byte grid (VoxelGrid, from occupancy_grid). The coverage metric
+// and the viewpoint stage walk the same voxels over bit bricks with free-box jumps
+// (geometry/sight_walk.hpp, SparseOccupancy), tested against this one.
 #pragma once
-
-#include <type_traits>
 
 #include "fcplan/core/camera.hpp"
 #include "fcplan/geometry/voxel_grid.hpp"
@@ -22,34 +20,30 @@ Aabb occupancy_box(const std::vector<Vec3>& points, double resolution_m);
 // An occupancy grid of a cloud at `resolution_m` (1 = a voxel holding at least one point).
 VoxelGrid occupancy_grid(const std::vector<Vec3>& points, double resolution_m);
 
-// Whether the segment eye -> point crosses no occupied voxel of `occupancy` (a VoxelGrid or an
-// OccupancyBits), ignoring the 3x3x3 block of voxels around the point's own voxel.
+// Whether the segment eye -> point crosses no occupied voxel of `occupancy` (a VoxelGrid, or any
+// grid with origin(), resolution(), index_of() and get()), ignoring the 3x3x3 block of voxels
+// around the point's own voxel.
 // The traversal runs from the point towards the eye: a hidden point is usually hidden by the
 // structure it belongs to, a few voxels away, so the walk stops early; from the eye it would first
 // cross metres of free space. The voxels tested are the same either way (up to a segment passing
 // exactly through a voxel edge or corner, where the traversal's tie rule picks one neighbour).
-class OccupancyBits;
 template <class Occupancy>
 bool line_of_sight(const Occupancy& occupancy, const Vec3& eye, const Vec3& point) {
-  if constexpr (std::is_same_v<Occupancy, OccupancyBits>) {
-    return occupancy.line_of_sight(eye, point);  // the same walk, in plain integers
-  } else {
-    const Index3 target = occupancy.index_of(point);
-    bool blocked = false;
-    bool in_block = true;
-    traverse_segment(occupancy, point, eye, [&](const Index3& v) {
-      // The block is convex and holds the segment's end, so once the walk has left it, it never
-      // comes back: only the voxels after that occlude.
-      if (in_block && (v - target).cwiseAbs().maxCoeff() <= 1) return true;
-      in_block = false;
-      if (occupancy.get(v) != 0) {
-        blocked = true;
-        return false;
-      }
-      return true;
-    });
-    return !blocked;
-  }
+  const Index3 target = occupancy.index_of(point);
+  bool blocked = false;
+  bool in_block = true;
+  traverse_segment(occupancy, point, eye, [&](const Index3& v) {
+    // The block is convex and holds the segment's end, so once the walk has left it, it never
+    // comes back: only the voxels after that occlude.
+    if (in_block && (v - target).cwiseAbs().maxCoeff() <= 1) return true;
+    in_block = false;
+    if (occupancy.get(v) != 0) {
+      blocked = true;
+      return false;
+    }
+    return true;
+  });
+  return !blocked;
 }
 
 // Frustum, range and occlusion together: the coverage metric's "seen".

@@ -63,7 +63,7 @@ class VoxelGrid {
 // Amanatides-Woo traversal of the voxels that the segment a -> b crosses, in order from a.
 // `visit(const Index3&)` returns true to continue, false to stop; the function returns false when
 // the visitor stopped it. Voxels outside the grid are visited too (the visitor decides).
-// `Grid` is a VoxelGrid or any grid with the same `origin()` and `resolution()` (OccupancyBits).
+// `Grid` is a VoxelGrid or any grid with the same `origin()` and `resolution()`.
 template <class Grid, class Visitor>
 bool traverse_segment(const Grid& grid, const Vec3& a, const Vec3& b, Visitor&& visit);
 
