@@ -20,6 +20,7 @@ std::uint64_t LazyCover::bound(int i) const { return live_.points(words_begin(i)
 
 void LazyCover::push(int i, std::uint64_t value) {
   stamp_[i] = picks_.size();
+  key_[i] = value;
   if (value > 0) heap_.push({value, i});
 }
 
@@ -30,6 +31,8 @@ void LazyCover::add(const std::vector<Pose>& poses, const std::vector<int>& subs
   order_.resize(pool_.size());
   next_.resize(pool_.size(), 0);
   stamp_.resize(pool_.size(), 0);
+  key_.resize(pool_.size(), 0);
+  seen_points_.resize(pool_.size(), 0);
   picked_.resize(pool_.size(), 0);
   // Each pose's words in a slot of its own, joined in pose order: the same words for any thread count.
   std::vector<std::vector<ViewWord>> found(poses.size());
@@ -115,8 +118,15 @@ std::uint64_t LazyCover::evaluate(int i, std::uint64_t threshold, long long& wal
     order_walks(visibility_, c.pose.position, words, order);
     next = 0;
   }
+  // What it has seen and has still to walk, in points of uncovered units: counted again only when
+  // some pick has covered units since its key was computed.
   std::uint64_t seen = 0, rest = 0;
-  live_.points(words_begin(i), words_end(i), seen, rest);
+  if (stamp_[i] == picks_.size()) {
+    seen = seen_points_[i];
+    rest = key_[i] - seen;
+  } else {
+    live_.points(words_begin(i), words_end(i), seen, rest);
+  }
   // Groups of walks, the bound tested after each; with no best known yet nothing can stop it, and
   // all the walks go in one call (which splits long lists between the cores). A group's scratch is
   // on the stack (a thread waiting for those cores may run another evaluation meanwhile).
@@ -157,6 +167,7 @@ std::uint64_t LazyCover::evaluate(int i, std::uint64_t threshold, long long& wal
     while (next < order.size() && live_.removed()[words[order[next] >> 6].word * 64 + (order[next] & 63)]) ++next;
     if (seen + rest < threshold) break;
   }
+  seen_points_[i] = seen;
   if (next < order.size()) {
     state_[i] = kPartial;
   } else {
@@ -234,9 +245,12 @@ void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
         fresh.push_back(i);
         continue;
       }
-      const std::uint64_t v = bound(i);
+      std::uint64_t seen = 0, rest = 0;
+      live_.points(words_begin(i), words_end(i), seen, rest);
+      const std::uint64_t v = seen + rest;
       if (state_[i] != kExact) ++refreshes_;
       push(i, v);
+      seen_points_[i] = seen;
       if (state_[i] == kExact && v > 0) consider(i, v);
     }
     if (fresh.empty()) {

@@ -118,6 +118,8 @@ class LazyCover {
   LargeVector<ViewWord> words_;
   std::vector<char> picked_;
   std::vector<std::size_t> stamp_;  // picks made when the key was computed
+  std::vector<std::uint64_t> key_;  // the key pushed last
+  std::vector<std::uint64_t> seen_points_;  // of the key pushed last after an evaluation: what it had seen
   std::priority_queue<Key> heap_;
   std::vector<int> picks_;
   std::vector<UnitSet> credited_;
