@@ -70,14 +70,13 @@ SurfaceUnits::SurfaceUnits(const std::vector<Vec3>& points, const VoxelGrid& lat
   unit_begin_.push_back(static_cast<std::uint32_t>(point_order_.size()));
 
   // The representative: the unit's point nearest its centroid (first in input order on ties). The
-  // moments about the voxel's corner, for normals.
+  // moments about the lattice's origin, for normals.
   rep_.resize(unit_key_.size());
   moments_.resize(unit_key_.size());
   for (std::size_t u = 0; u < unit_key_.size(); ++u) {
-    const Vec3 corner = origin_ + voxel(u).cast<double>() * resolution_;
     Moments& m = moments_[u];
     for (auto p = points_begin(u); p != points_end(u); ++p) {
-      const Vec3 q = points[*p] - corner;
+      const Vec3 q = points[*p] - origin_;
       for (int k = 0; k < 3; ++k) m.sum[k] += q[k];
       m.outer[0] += q.x() * q.x();
       m.outer[1] += q.x() * q.y();
@@ -213,9 +212,8 @@ Vec3 SurfaceUnits::normal(std::size_t u, int reach) const {
             slot[(static_cast<std::size_t>(oz) * side + oy) * side + ox] = w;
           }
         }
-    // The units' moments about the centre voxel's corner, voxel by voxel in z, y, x order: a unit's
-    // own are about its corner (small coordinates, so the covariance keeps its digits), moved by
-    // the offset between the corners.
+    // The units' moments, voxel by voxel in z, y, x order: sums, so the cost of a normal is set by
+    // its units, not by their points.
     Vec3 sum = Vec3::Zero();
     Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
     double n = 0.0;
@@ -225,15 +223,18 @@ Vec3 SurfaceUnits::normal(std::size_t u, int reach) const {
           const long w = slot[(static_cast<std::size_t>(z + r) * side + (y + r)) * side + (x + r)];
           if (w < 0) continue;
           const Moments& m = moments_[w];
-          const Vec3 d = Vec3(x, y, z) * resolution_;
-          const Vec3 s(m.sum[0], m.sum[1], m.sum[2]);
-          Eigen::Matrix3d q;
-          q << m.outer[0], m.outer[1], m.outer[2], m.outer[1], m.outer[3], m.outer[4], m.outer[2], m.outer[4], m.outer[5];
-          const double count = weight(w);
-          sum += s + count * d;
-          outer += q + d * s.transpose() + s * d.transpose() + count * d * d.transpose();
-          n += count;
+          sum += Vec3(m.sum[0], m.sum[1], m.sum[2]);
+          outer(0, 0) += m.outer[0];
+          outer(0, 1) += m.outer[1];
+          outer(0, 2) += m.outer[2];
+          outer(1, 1) += m.outer[3];
+          outer(1, 2) += m.outer[4];
+          outer(2, 2) += m.outer[5];
+          n += weight(w);
         }
+    outer(1, 0) = outer(0, 1);
+    outer(2, 0) = outer(0, 2);
+    outer(2, 1) = outer(1, 2);
     if (n >= 6 || r > reach) {
       if (n < 3) return Vec3::UnitZ();
       const Vec3 mean = sum / n;

@@ -15,7 +15,7 @@ namespace {
 
 Vec3 oracle_normal(const SurfaceUnits& units, const std::vector<Vec3>& points, std::size_t u, int reach) {
   const Index3 centre = units.voxel(u);
-  const Vec3 corner = units.origin() + centre.cast<double>() * units.resolution();
+  const Vec3 corner = units.origin() + centre.cast<double>() * units.resolution();  // the oracle sums about the centre
   for (int r = reach;; ++r) {
     Vec3 sum = Vec3::Zero();
     Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();

@@ -70,7 +70,8 @@ class SurfaceUnits {
   std::vector<std::uint32_t> point_order_;  // cloud point indices grouped by unit
   std::vector<std::uint32_t> rep_;          // per unit: representative cloud point
   // Per unit: the sum and the sums of products (xx, xy, xz, yy, yz, zz) of its points' offsets
-  // from its voxel's corner.
+  // from the lattice's origin (at most the scene's size: the covariance keeps as many digits as
+  // from the points' own coordinates).
   struct Moments {
     double sum[3] = {0, 0, 0};
     double outer[6] = {0, 0, 0, 0, 0, 0};
