@@ -39,9 +39,10 @@ class LazyCover {
  public:
   // `tolerance`: a candidate is taken once no other's key exceeds its exact gain by more than this
   // share (0: the exact greedy choice; a few percent spare most bound refreshes).
-  // `batch`: candidates evaluated in one round (4 keep two cores busy for no more walks than 1).
+  // `batch`: candidates evaluated in one round, on all cores (16 against 4: Pipe 3 % and MBS 0.5 %
+  // more walks, and picks nearer the exact greedy's: docs/benchmark.md, session 11).
   // `stop_early` false: every evaluation walks all its units (what early stops spare, for tests).
-  explicit LazyCover(const VisibilityModel& visibility, double tolerance = 0.0, int batch = 4,
+  explicit LazyCover(const VisibilityModel& visibility, double tolerance = 0.0, int batch = 16,
                      bool stop_early = true);
 
   // A cap on the search for each pick: once `n` candidates have been evaluated since the last
