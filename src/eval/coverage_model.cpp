@@ -1,6 +1,8 @@
 #include "fcplan/eval/coverage_model.hpp"
 
+#include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/partitioner.h>
 
 #include <algorithm>
 #include <array>
@@ -100,7 +102,7 @@ std::vector<int> CoverageModel::first_seeing_pose(const std::vector<Pose>& poses
   constexpr int kNone = std::numeric_limits<int>::max();
   std::vector<std::atomic<int>> first(cloud_.size());
   for (auto& a : first) a.store(kNone, std::memory_order_relaxed);
-  tbb::parallel_for(std::size_t{0}, poses.size(), [&](std::size_t k) {
+  const auto look = [&](std::size_t k) {
     const Pose& pose = poses[k];
     if (!finite(pose)) return;
     const int id = static_cast<int>(k);
@@ -110,7 +112,17 @@ std::vector<int> CoverageModel::first_seeing_pose(const std::vector<Pose>& poses
       if (first[i].load(std::memory_order_relaxed) <= id) return;
       if (sees(frame, pose.position, cloud_[i])) atomic_min(first[i], id);
     });
-  });
+  };
+  // Poses in order, each to whichever core is free next: a pose skips what the poses before it
+  // saw, and a trajectory's frames overlap. A plain loop over the poses would have the second core
+  // start from the middle, and each half would walk again what the other had already seen.
+  std::atomic<std::size_t> next{0};
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, poses.size(), 1),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t n = r.size(); n > 0; --n) look(next.fetch_add(1, std::memory_order_relaxed));
+      },
+      tbb::simple_partitioner());
   std::vector<int> out(cloud_.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
     const int v = first[i].load(std::memory_order_relaxed);
