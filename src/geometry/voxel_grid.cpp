@@ -21,14 +21,9 @@ VoxelGrid::VoxelGrid(const Aabb& box, double resolution_m, double padding_m) : r
 }
 
 Index3 VoxelGrid::index_of(const Vec3& p) const {
-  // floor by an integer conversion (the baseline x86-64 has no rounding instruction); the same
-  // index for any coordinate within the int range, as a grid index must be.
+  // The same index as std::floor for any coordinate within the int range, as a grid index must be.
   const Vec3 g = (p - origin_) / resolution_;
-  const auto down = [](double x) {
-    const int i = static_cast<int>(x);
-    return i - (x < i);
-  };
-  return {down(g.x()), down(g.y()), down(g.z())};
+  return {floor_int(g.x()), floor_int(g.y()), floor_int(g.z())};
 }
 
 Vec3 VoxelGrid::centre_of(const Index3& i) const {

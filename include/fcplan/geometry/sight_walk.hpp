@@ -29,18 +29,6 @@
 
 namespace fcplan {
 
-// floor(x) and ceil(x) for |x| < 2^31, through an integer conversion: the baseline x86-64 has no
-// rounding instruction, and std::floor / std::ceil cost a library sequence each (a walk makes
-// six floors and up to a few ceils).
-inline int floor_int(double x) {
-  const int i = static_cast<int>(x);
-  return i - (x < i);
-}
-inline int ceil_int(double x) {
-  const int i = static_cast<int>(x);
-  return i + (x > i);
-}
-
 // The boundary crossings of a segment a -> b on a voxel lattice (origin, resolution).
 struct SegmentCrossings {
   Index3 first, last, step;

@@ -33,13 +33,9 @@ class SparseOccupancy {
   std::size_t brick_count() const { return bricks_.size(); }
 
   Index3 index_of(const Vec3& p) const {
-    // floor by an integer conversion, as VoxelGrid::index_of (no rounding instruction on x86-64).
+    // The same arithmetic as VoxelGrid::index_of.
     const Vec3 g = (p - origin_) / resolution_;
-    const auto down = [](double x) {
-      const int i = static_cast<int>(x);
-      return i - (x < i);
-    };
-    return {down(g.x()), down(g.y()), down(g.z())};
+    return {floor_int(g.x()), floor_int(g.y()), floor_int(g.z())};
   }
   bool inside(const Index3& i) const {
     return i.x() >= 0 && i.y() >= 0 && i.z() >= 0 && i.x() < dims_.x() && i.y() < dims_.y() && i.z() < dims_.z();

@@ -14,6 +14,18 @@ namespace fcplan {
 
 using Index3 = Eigen::Vector3i;
 
+// floor(x) and ceil(x) for |x| < 2^31, through an integer conversion: the baseline x86-64 has no
+// rounding instruction, and std::floor / std::ceil cost a library sequence each (grid indices, and
+// a line of sight makes six floors and up to a few ceils).
+inline int floor_int(double x) {
+  const int i = static_cast<int>(x);
+  return i - (x < i);
+}
+inline int ceil_int(double x) {
+  const int i = static_cast<int>(x);
+  return i + (x > i);
+}
+
 class VoxelGrid {
  public:
   VoxelGrid() = default;
