@@ -71,8 +71,9 @@ void LazyCover::pick(int i) {
 
 namespace {
 
-// Walks per group of an evaluation that may stop early. MBS's viewpoint stage, 3 interleaved runs:
-// 16 was the fastest of 16 / 32 / 48 / 64 (docs/benchmark.md, session 8).
+// Walks per group of an evaluation that may stop early: 8 since the walks go to the highest bound
+// (16 had been the fastest of 16 / 32 / 48 / 64 before, session 8); 4 walk 2-5 % fewer lines of
+// sight but re-roll the presets' picks below their quality floor (docs/benchmark.md, session 11).
 constexpr std::size_t kWalkGroup = 8;
 
 // Farthest first, in 16 bands of squared distance: far units are the likeliest to be hidden (more
