@@ -1,6 +1,8 @@
 #include "fcplan/eval/coverage_model.hpp"
 
+#include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/partitioner.h>
 
 #include <algorithm>
 #include <array>
@@ -10,6 +12,7 @@
 #include <numeric>
 
 #include "fcplan/core/error.hpp"
+#include "fcplan/geometry/sight_walk.hpp"
 #include "fcplan/geometry/visibility.hpp"
 
 namespace fcplan::eval {
@@ -39,7 +42,7 @@ CoverageModel::CoverageModel(const std::vector<Vec3>& cloud, const CameraConfig&
   for (std::size_t i = 0; i < cloud_.size(); ++i)
     if (!cloud_[i].allFinite())
       throw InputError("evaluation cloud point " + std::to_string(i) + " has a NaN or infinite coordinate; drop such points");
-  occupancy_ = OccupancyBits(cloud_, voxel_m);
+  occupancy_ = SparseOccupancy::of_points(cloud_, voxel_m);
   buckets_ = VoxelGrid(bounds_of(cloud_), bucket_size(voxel_m, camera_.max_range()), 0.0);
   // Counting sort of the points by bucket (stable: ascending point index within a bucket).
   bucket_start_.assign(buckets_.size() + 1, 0);
@@ -52,6 +55,10 @@ CoverageModel::CoverageModel(const std::vector<Vec3>& cloud, const CameraConfig&
   bucket_points_.resize(cloud_.size());
   std::vector<std::uint32_t> fill(bucket_start_.begin(), bucket_start_.end() - 1);
   for (std::size_t i = 0; i < cloud_.size(); ++i) bucket_points_[fill[bucket_of[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+bool CoverageModel::sees(const CameraFrame& frame, const Vec3& eye, const Vec3& point) const {
+  return camera_.in_frustum(frame, eye, point) && line_of_sight_from_target(occupancy_, eye, point);
 }
 
 template <class Visit>
@@ -95,7 +102,7 @@ std::vector<int> CoverageModel::first_seeing_pose(const std::vector<Pose>& poses
   constexpr int kNone = std::numeric_limits<int>::max();
   std::vector<std::atomic<int>> first(cloud_.size());
   for (auto& a : first) a.store(kNone, std::memory_order_relaxed);
-  tbb::parallel_for(std::size_t{0}, poses.size(), [&](std::size_t k) {
+  const auto look = [&](std::size_t k) {
     const Pose& pose = poses[k];
     if (!finite(pose)) return;
     const int id = static_cast<int>(k);
@@ -103,9 +110,19 @@ std::vector<int> CoverageModel::first_seeing_pose(const std::vector<Pose>& poses
     for_each_candidate(frame, pose.position, [&](std::uint32_t i) {
       // Skipped when an earlier pose already saw it: this pose cannot be the first.
       if (first[i].load(std::memory_order_relaxed) <= id) return;
-      if (sees(camera_, frame, pose.position, occupancy_, cloud_[i])) atomic_min(first[i], id);
+      if (sees(frame, pose.position, cloud_[i])) atomic_min(first[i], id);
     });
-  });
+  };
+  // Poses in order, each to whichever core is free next: a pose skips what the poses before it
+  // saw, and a trajectory's frames overlap. A plain loop over the poses would have the second core
+  // start from the middle, and each half would walk again what the other had already seen.
+  std::atomic<std::size_t> next{0};
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, poses.size(), 1),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t n = r.size(); n > 0; --n) look(next.fetch_add(1, std::memory_order_relaxed));
+      },
+      tbb::simple_partitioner());
   std::vector<int> out(cloud_.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
     const int v = first[i].load(std::memory_order_relaxed);
@@ -119,7 +136,7 @@ std::vector<std::uint32_t> CoverageModel::visible_from(const Pose& pose) const {
   if (!finite(pose)) return out;
   const CameraFrame frame = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
   for_each_candidate(frame, pose.position, [&](std::uint32_t i) {
-    if (sees(camera_, frame, pose.position, occupancy_, cloud_[i])) out.push_back(i);
+    if (sees(frame, pose.position, cloud_[i])) out.push_back(i);
   });
   std::sort(out.begin(), out.end());
   return out;

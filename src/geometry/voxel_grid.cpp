@@ -21,9 +21,9 @@ VoxelGrid::VoxelGrid(const Aabb& box, double resolution_m, double padding_m) : r
 }
 
 Index3 VoxelGrid::index_of(const Vec3& p) const {
+  // The same index as std::floor for any coordinate within the int range, as a grid index must be.
   const Vec3 g = (p - origin_) / resolution_;
-  return {static_cast<int>(std::floor(g.x())), static_cast<int>(std::floor(g.y())),
-          static_cast<int>(std::floor(g.z()))};
+  return {floor_int(g.x()), floor_int(g.y()), floor_int(g.z())};
 }
 
 Vec3 VoxelGrid::centre_of(const Index3& i) const {
@@ -60,6 +60,34 @@ VoxelGrid VoxelGrid::inflated(double radius_m) const {
           const Vec3 gap(std::max(0, std::abs(x) - 1), std::max(0, std::abs(y) - 1), std::max(0, std::abs(z) - 1));
           if (gap.norm() * resolution_ <= radius_m + 1e-9) offsets.emplace_back(x, y, z);
         }
+  if (offsets.size() == static_cast<std::size_t>((2 * r + 1) * (2 * r + 1) * (2 * r + 1))) {
+    // The whole cube (a radius under one voxel and a half, the drone's at 0.4 m): a box dilation,
+    // one pass per axis over the flat array (neighbours at a stride: loops that vectorise), instead
+    // of the cube's offsets set around every voxel.
+    const long nx = dims_.x(), ny = dims_.y(), nz = dims_.z();
+    const long strides[3] = {1, nx, nx * ny}, extents[3] = {nx, ny, nz};
+    const long n = static_cast<long>(data_.size());
+    std::vector<std::uint8_t> a(data_.size()), b(data_.size());
+    for (long k = 0; k < n; ++k) a[k] = data_[k] != 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      // The array as blocks of `extent` lines of `s` voxels along the axis: within a block, a line
+      // takes the ones `d` lines before and after it, two contiguous ranges.
+      const long s = strides[axis], extent = extents[axis], block = s * extent;
+      std::copy(a.begin(), a.end(), b.begin());
+      for (long d = 1; d <= r && d < extent; ++d)
+        for (long base = 0; base < n; base += block) {
+          std::uint8_t* const out_block = b.data() + base;
+          const std::uint8_t* const in_block = a.data() + base;
+          const long length = (extent - d) * s, off = d * s;
+          for (long k = 0; k < length; ++k) out_block[k + off] |= in_block[k];
+          for (long k = 0; k < length; ++k) out_block[k] |= in_block[k + off];
+        }
+      a.swap(b);
+    }
+    for (long k = 0; k < n; ++k)
+      if (out.data_[k] == 0) out.data_[k] = a[k];
+    return out;
+  }
   for (std::size_t k = 0; k < data_.size(); ++k) {
     if (!data_[k]) continue;
     const Index3 c = unlinear(k);

@@ -1,7 +1,7 @@
 // Skeleton-guided viewpoint generation (paper V), the shared steps:
 //   V-A  volumetric map, internal space, sampling rays (volumetric_map.cpp);
 //   eq. 3 poses along the sampling rays (candidates.cpp);
-//   V-B  visibility by bidirectional ray casting (visibility_sets.cpp);
+//   V-B  visibility by ray casting on the metric's occlusion grid (visibility_sets.cpp);
 //   then the choice of viewpoints, by the paper's V-C (paper_flow.cpp) or by a lazy greedy set
 //   cover (greedy_flow.cpp, the default: see docs/benchmark.md, "What each step contributes").
 #include <tbb/parallel_for.h>
@@ -14,14 +14,14 @@ namespace fcplan {
 namespace detail {
 
 Generator::Generator(const std::vector<Vec3>& points, const Decomposition& decomposition, const ViewpointStageConfig& config,
-                     VoxelMap& map, const RayOwners& owners)
+                     VoxelMap& map, const RayOwners& owners, SurfaceUnits units)
     : points_(points),
       config_(config),
       owners_(owners),
-      units_(points, map.occupied),
+      units_(std::move(units)),
       occlusion_(SparseOccupancy::of_points(points, *config.eval.voxel_m)),
       camera_(config.camera),
-      visibility_(points, units_, occlusion_, camera_),
+      visibility_(points, units_, occlusion_, camera_, *config.viewpoints.min_clearance_m),
       safety_(map, units_, points, config),
       subspace_count_(decomposition.subspace_count) {
   ray_direction_.assign(units_.size(), Vec3::Zero());
@@ -119,10 +119,11 @@ ViewpointResult generate_viewpoints(const SurfaceCloud& cloud, const Decompositi
   ViewpointResult out;
   out.map = build_volumetric_map(cloud.points, config);
   const RayOwners owners = ray_owners(cloud.points.size(), decomposition.decomposition);
-  mark_internal_space(cloud.points, owners, out.map);
+  SurfaceUnits units(cloud.points, out.map.occupied);
+  mark_internal_space(cloud.points, units, owners, out.map);
   out.enclosed_voxels = mark_enclosed_space(out.map, config.scene.flight_floor_m());
   out.map_time_ms = detail::ms_since(start);
-  detail::Generator generator(cloud.points, decomposition.decomposition, config, out.map, owners);
+  detail::Generator generator(cloud.points, decomposition.decomposition, config, out.map, owners, std::move(units));
   if (config.viewpoints.method == ViewpointMethod::kPaper) generator.run_paper(out);
   else generator.run_greedy(out);
   out.time_ms = detail::ms_since(start) - out.map_time_ms;

@@ -5,44 +5,18 @@
 #include <tbb/partitioner.h>
 
 #include <algorithm>
-#include <limits>
 
 namespace fcplan {
 
 LazyCover::LazyCover(const VisibilityModel& visibility, double tolerance, int batch, bool stop_early)
-    : visibility_(visibility), units_(visibility.units()), live_(visibility), tolerance_(std::clamp(tolerance, 0.0, 0.5)),
-      batch_(std::max(1, batch)), stop_early_(stop_early) {
-  credit_before_.push_back(0);
+    : visibility_(visibility), units_(visibility.units()), live_(visibility.units()),
+      tolerance_(std::clamp(tolerance, 0.0, 0.5)), batch_(std::max(1, batch)), stop_early_(stop_early) {
+  first_word_.push_back(0);
 }
 
-std::uint64_t LazyCover::gain(int i) const {
-  const std::vector<char>& covered = live_.removed();
-  std::uint64_t g = 0;
-  for (std::uint32_t u : pool_[i].seen)
-    if (!covered[u]) g += units_.weight(u);
-  return g;
-}
+std::uint64_t LazyCover::gain(int i) const { return live_.points(words_begin(i), words_end(i), false); }
 
-std::uint64_t LazyCover::refreshed_bound(int i) const {
-  const Candidate& c = pool_[i];
-  const CameraFrame f = CameraFrame::of(c.pose.pitch_rad, c.pose.yaw_rad);
-  const Aabb box = visibility_.frustum_box(f, c.pose.position);
-  auto overlaps = [&](const Aabb& b) {
-    return !((b.min.array() > box.max.array()).any() || (b.max.array() < box.min.array()).any());
-  };
-  // Testing the credits of the picks whose boxes meet the frustum's costs about as much per unit
-  // as a recount does per unit in view: recount when they hold more.
-  std::size_t to_test = 0;
-  for (std::size_t p = stamp_[i]; p < picks_.size(); ++p)
-    if (overlaps(credit_box_[p])) to_test += credited_[p].size();
-  constexpr std::size_t kRecountAbove = 1000;
-  if (to_test > kRecountAbove) return visibility_.frustum_weight(c.pose, live_);
-  const FrustumTest test(visibility_.camera(), f, c.pose.position);
-  std::uint64_t bound = key_[i];
-  for (std::size_t p = stamp_[i]; p < picks_.size(); ++p)
-    if (overlaps(credit_box_[p])) bound -= credit_points_.weight_in_view(test, credit_before_[p], credit_before_[p + 1]);
-  return bound;
-}
+std::uint64_t LazyCover::bound(int i) const { return live_.points(words_begin(i), words_end(i), true); }
 
 void LazyCover::push(int i, std::uint64_t value) {
   stamp_[i] = picks_.size();
@@ -54,125 +28,158 @@ void LazyCover::add(const std::vector<Pose>& poses, const std::vector<int>& subs
   const std::size_t first = pool_.size();
   for (std::size_t k = 0; k < poses.size(); ++k) pool_.push_back({poses[k], subspaces[k], {}});
   state_.resize(pool_.size(), kBounded);
-  pending_.resize(pool_.size());
+  order_.resize(pool_.size());
+  next_.resize(pool_.size(), 0);
   stamp_.resize(pool_.size(), 0);
   key_.resize(pool_.size(), 0);
+  seen_points_.resize(pool_.size(), 0);
   picked_.resize(pool_.size(), 0);
-  std::vector<std::uint64_t> bound(poses.size());
-  tbb::parallel_for(std::size_t{0}, poses.size(),
-                    [&](std::size_t k) { bound[k] = visibility_.frustum_weight(poses[k], live_); });
-  for (std::size_t k = 0; k < poses.size(); ++k) push(static_cast<int>(first + k), bound[k]);
+  // Each pose's words in a slot of its own, joined in pose order: the same words for any thread count.
+  std::vector<std::vector<ViewWord>> found(poses.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, poses.size(), 16), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) visibility_.in_view_words(poses[k], live_, found[k]);
+  });
+  std::size_t total = words_.size();
+  for (const auto& f : found) total += f.size();
+  words_.reserve(total);
+  for (const auto& f : found) {
+    words_.insert(words_.end(), f.begin(), f.end());
+    first_word_.push_back(words_.size());
+  }
+  for (std::size_t k = 0; k < poses.size(); ++k) push(static_cast<int>(first + k), bound(static_cast<int>(first + k)));
 }
 
 void LazyCover::pick(int i) {
   picked_[i] = 1;
   evaluations_at_pick_ = evaluations_;
-  UnitSet credit;  // its units still uncovered (a set: each once)
-  for (std::uint32_t u : pool_[i].seen)
-    if (!live_.removed()[u]) {
-      covered_points_ += units_.weight(u);
-      credit.push_back(u);
-    }
-  picks_.push_back(i);
-  gains_.push_back(0);
-  Aabb box{Vec3::Constant(std::numeric_limits<double>::infinity()), Vec3::Constant(-std::numeric_limits<double>::infinity())};
-  for (std::uint32_t u : credit) {
-    gains_.back() += units_.weight(u);
-    const Vec3& p = visibility_.rep_point(u);
-    credit_points_.push_back(p, units_.weight(u));
-    box.min = box.min.cwiseMin(p);
-    box.max = box.max.cwiseMax(p);
+  UnitSet credit;  // its units still uncovered, ascending
+  UnitSet& seen = pool_[i].seen;
+  for (const ViewWord* v = words_begin(i); v != words_end(i); ++v) {
+    for_each_unit(v->word, v->seen, [&](std::uint32_t u) { seen.push_back(u); });
+    for_each_unit(v->word, v->seen & live_.live(v->word), [&](std::uint32_t u) { credit.push_back(u); });
   }
-  credit_box_.push_back(box);
-  live_.remove(credit);
-  credit_before_.push_back(credit_before_.back() + credit.size());
+  std::uint64_t added = 0;
+  for (std::uint32_t u : credit) {
+    added += units_.weight(u);
+    live_.remove(u);
+  }
+  covered_points_ += added;
+  picks_.push_back(i);
+  gains_.push_back(added);
   credited_.push_back(std::move(credit));
-}
-
-std::uint64_t LazyCover::partial_bound(int i) const {
-  std::uint64_t b = gain(i);
-  for (std::uint32_t u : pending_[i])
-    if (!live_.removed()[u]) b += units_.weight(u);
-  return b;
 }
 
 namespace {
 
-// Walks per group of an evaluation that may stop early. MBS's viewpoint stage, 3 interleaved runs:
-// 16 was the fastest of 16 / 32 / 48 / 64 (the last split between the cores); single runs of 8 and
-// 24 gave 450 and 349 ms against ~420 (24 picks other viewpoints: MBS's path 1266.5 m, over its
-// target). docs/benchmark.md, session 8.
-constexpr std::size_t kWalkGroup = 16;
-
-}  // namespace
+// Walks per group of an evaluation that may stop early: 8 since the walks go to the highest bound
+// (16 had been the fastest of 16 / 32 / 48 / 64 before, session 8); 4 walk 2-5 % fewer lines of
+// sight but re-roll the presets' picks below their quality floor (docs/benchmark.md, session 11).
+constexpr std::size_t kWalkGroup = 8;
 
 // Farthest first, in 16 bands of squared distance: far units are the likeliest to be hidden (more
 // of the structure lies between), and each hidden one lowers the bound, so a loser is found out
-// sooner. A counting sort; within a band the units keep their order.
-void LazyCover::order_walks(const Pose& pose, UnitSet& units) const {
+// sooner. A counting sort of the walks (word index << 6 | bit); within a band they keep their
+// (ascending) order.
+void order_walks(const VisibilityModel& visibility, const Vec3& eye, const ViewWord* words,
+                 std::vector<std::uint32_t>& walks) {
   constexpr int kBands = 16;
-  const double range = visibility_.camera().max_range();
+  const double range = visibility.camera().max_range();
   const double scale = kBands / (range * range);
-  std::vector<std::uint8_t> band(units.size());
+  thread_local std::vector<std::uint8_t> band;
+  thread_local std::vector<std::uint32_t> out;
+  band.resize(walks.size());
+  out.resize(walks.size());
   int start[kBands + 1] = {};
-  for (std::size_t k = 0; k < units.size(); ++k) {
-    const double d2 = (visibility_.rep_point(units[k]) - pose.position).squaredNorm();
+  for (std::size_t k = 0; k < walks.size(); ++k) {
+    const std::uint32_t u = words[walks[k] >> 6].word * 64 + (walks[k] & 63);
+    const double d2 = (visibility.rep_point(u) - eye).squaredNorm();
     band[k] = static_cast<std::uint8_t>(kBands - 1 - std::min(kBands - 1, static_cast<int>(d2 * scale)));
     ++start[band[k] + 1];
   }
   for (int b = 0; b < kBands; ++b) start[b + 1] += start[b];
-  UnitSet out(units.size());
-  for (std::size_t k = 0; k < units.size(); ++k) out[start[band[k]]++] = units[k];
-  units.swap(out);
+  for (std::size_t k = 0; k < walks.size(); ++k) out[start[band[k]]++] = walks[k];
+  walks.assign(out.begin(), out.end());
 }
 
+}  // namespace
+
 std::uint64_t LazyCover::evaluate(int i, std::uint64_t threshold, long long& walks) {
-  Candidate& c = pool_[i];
-  UnitSet& pending = pending_[i];
-  std::uint64_t seen = 0, rest = 0;
+  const Candidate& c = pool_[i];
+  ViewWord* const words = words_begin(i);
+  std::vector<std::uint32_t>& order = order_[i];
+  std::uint32_t& next = next_[i];
   if (state_[i] == kBounded) {
-    pending = visibility_.units_in_view(c.pose, live_);
-    order_walks(c.pose, pending);
-  } else {
-    std::erase_if(pending, [&](std::uint32_t u) { return live_.removed()[u] != 0; });
-    seen = gain(i);
+    // The walk order, fixed at the first evaluation: a resumed one goes on where it stopped,
+    // passing over the units covered since.
+    const auto word_count = static_cast<std::uint32_t>(words_end(i) - words);
+    for (std::uint32_t k = 0; k < word_count; ++k) {
+      std::uint64_t bits = words[k].todo & live_.live(words[k].word);
+      for (; bits != 0; bits &= bits - 1) order.push_back(k << 6 | static_cast<std::uint32_t>(__builtin_ctzll(bits)));
+    }
+    order_walks(visibility_, c.pose.position, words, order);
+    next = 0;
   }
-  for (std::uint32_t u : pending) rest += units_.weight(u);
+  // What it has seen and has still to walk, in points of uncovered units: counted again only when
+  // some pick has covered units since its key was computed.
+  std::uint64_t seen = 0, rest = 0;
+  if (stamp_[i] == picks_.size()) {
+    seen = seen_points_[i];
+    rest = key_[i] - seen;
+  } else {
+    live_.points(words_begin(i), words_end(i), seen, rest);
+  }
   // Groups of walks, the bound tested after each; with no best known yet nothing can stop it, and
-  // all the walks go in one call (which splits long lists between the cores).
-  const std::size_t group = threshold > 0 && stop_early_ ? kWalkGroup : pending.size();
-  char group_clear[kWalkGroup];
-  std::vector<char> all_clear(group > kWalkGroup ? group : 0);
-  char* clear = group > kWalkGroup ? all_clear.data() : group_clear;
-  std::size_t done = 0;
-  while (done < pending.size()) {
-    const std::size_t n = std::min(group, pending.size() - done);
-    visibility_.lines_of_sight(c.pose.position, pending.data() + done, n, clear);
+  // all the walks go in one call (which splits long lists between the cores). A group's scratch is
+  // on the stack (a thread waiting for those cores may run another evaluation meanwhile).
+  const std::size_t group = threshold > 0 && stop_early_ ? kWalkGroup : order.size() - next;
+  std::uint32_t ids_small[kWalkGroup], slot_small[kWalkGroup];
+  char clear_small[kWalkGroup];
+  std::vector<std::uint32_t> ids_large, slot_large;
+  std::vector<char> clear_large;
+  if (group > kWalkGroup) {
+    ids_large.resize(group);
+    slot_large.resize(group);
+    clear_large.resize(group);
+  }
+  std::uint32_t* const ids = group > kWalkGroup ? ids_large.data() : ids_small;
+  std::uint32_t* const slot = group > kWalkGroup ? slot_large.data() : slot_small;
+  char* const clear = group > kWalkGroup ? clear_large.data() : clear_small;
+  while (next < order.size()) {
+    std::size_t n = 0;
+    for (; next < order.size() && n < group; ++next) {
+      const std::uint32_t w = order[next], u = words[w >> 6].word * 64 + (w & 63);
+      if (live_.removed()[u]) continue;
+      ids[n] = u;
+      slot[n++] = w;
+    }
+    visibility_.lines_of_sight(c.pose.position, ids, n, clear);
     for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t u = pending[done + k];
-      rest -= units_.weight(u);
+      const std::uint64_t bit = std::uint64_t{1} << (slot[k] & 63);
+      ViewWord& v = words[slot[k] >> 6];
+      v.todo &= ~bit;
+      rest -= units_.weight(ids[k]);
       if (clear[k]) {
-        c.seen.push_back(u);
-        seen += units_.weight(u);
+        v.seen |= bit;
+        seen += units_.weight(ids[k]);
       }
     }
-    done += n;
     walks += static_cast<long long>(n);
+    // Past the covered units that follow: none left means the gain is exact.
+    while (next < order.size() && live_.removed()[words[order[next] >> 6].word * 64 + (order[next] & 63)]) ++next;
     if (seen + rest < threshold) break;
   }
-  pending.erase(pending.begin(), pending.begin() + static_cast<long>(done));
-  if (pending.empty()) {
-    state_[i] = kExact;
-    UnitSet().swap(pending);
-    std::sort(c.seen.begin(), c.seen.end());
-  } else {
+  seen_points_[i] = seen;
+  if (next < order.size()) {
     state_[i] = kPartial;
+  } else {
+    state_[i] = kExact;
+    std::vector<std::uint32_t>().swap(order);
   }
   return seen + rest;
 }
 
 void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
-  std::vector<int> batch, refresh, fresh;
+  std::vector<int> fresh;
   std::vector<std::uint64_t> value;
   std::vector<long long> walked;
   int best = -1;  // the best candidate with a fresh exact gain known since the last pick
@@ -216,37 +223,52 @@ void LazyCover::run(std::uint64_t min_gain, std::uint64_t stop_points) {
       best = -1;
       continue;
     }
-    // Take from the top every entry with a stale key or no exact gain yet, up to a batch.
-    batch.clear();
-    while (!heap_.empty() && static_cast<int>(batch.size()) < batch_) {
+    // From the top: stale keys are refreshed on the way (a few popcounts each) and go back into
+    // the heap; the first candidates found whose fresh key is a bound, up to a batch, are
+    // evaluated together. An exact fresh key at the top is a contender: its turn comes above.
+    fresh.clear();
+    bool contender = false;
+    while (!heap_.empty() && static_cast<int>(fresh.size()) < batch_) {
       const Key t = heap_.top();
-      if (picked_[t.index]) {
+      const int i = t.index;
+      if (picked_[i]) {
         heap_.pop();
         continue;
       }
-      if (t.value < min_gain || (stamp_[t.index] == picks_.size() && state_[t.index] == kExact)) break;
+      if (t.value < min_gain) break;
       heap_.pop();
-      batch.push_back(t.index);
-    }
-    if (batch.empty()) break;  // the top is under min_gain
-    // First the stale keys: exact gains refreshed from their sets, bounds re-bounded. Then the
-    // fresh bounds at the top earn an evaluation over the units still uncovered, which may stop
-    // as soon as it cannot beat the best exact gain known after the refreshes.
-    refresh.clear();
-    fresh.clear();
-    for (int i : batch) (stamp_[i] == picks_.size() ? fresh : refresh).push_back(i);
-    value.assign(refresh.size(), 0);
-    each(refresh.size(), [&](std::size_t k) {
-      const int i = refresh[k];
-      value[k] = state_[i] == kExact ? gain(i) : state_[i] == kPartial ? partial_bound(i) : refreshed_bound(i);
-    });
-    for (std::size_t k = 0; k < refresh.size(); ++k) {
-      const int i = refresh[k];
+      if (stamp_[i] == picks_.size()) {
+        if (state_[i] == kExact) {
+          heap_.push(t);
+          contender = true;
+          break;
+        }
+        fresh.push_back(i);
+        continue;
+      }
+      std::uint64_t seen = 0, rest = 0;
+      live_.points(words_begin(i), words_end(i), seen, rest);
+      const std::uint64_t v = seen + rest;
       if (state_[i] != kExact) ++refreshes_;
-      push(i, value[k]);
-      if (state_[i] == kExact && value[k] > 0) consider(i, value[k]);
+      push(i, v);
+      seen_points_[i] = seen;
+      if (state_[i] == kExact && v > 0) consider(i, v);
     }
-    const std::uint64_t threshold = best >= 0 ? best_gain : 0;
+    if (fresh.empty()) {
+      if (contender) continue;
+      break;  // the top is under min_gain
+    }
+    // Each evaluation walks until it is exact or its bound falls below the best exact gain known
+    // and below every key left in the heap: then another candidate's turn has come. In the round
+    // that reaches the cap on evaluations, only below the best gain known: the cap needs an exact
+    // gain to take.
+    std::uint64_t threshold = best >= 0 ? best_gain : 0;
+    int first_evaluations = 0;
+    for (const int i : fresh) first_evaluations += state_[i] == kBounded;
+    const bool cap_reached =
+        max_evaluations_ > 0 && evaluations_ - evaluations_at_pick_ + first_evaluations >= max_evaluations_;
+    while (!heap_.empty() && picked_[heap_.top().index]) heap_.pop();
+    if (!heap_.empty() && !cap_reached) threshold = std::max(threshold, heap_.top().value);
     value.assign(fresh.size(), 0);
     walked.assign(fresh.size(), 0);
     for (int i : fresh) evaluations_ += state_[i] == kBounded;

@@ -22,8 +22,8 @@ SurfaceUnits::SurfaceUnits(const std::vector<Vec3>& points, const VoxelGrid& lat
   for (int k = 0; k < 3; ++k) cell_dims_[k] = (dims_[k] + kMask) >> kShift;
   const std::size_t cells = static_cast<std::size_t>(cell_dims_.x()) * cell_dims_.y() * cell_dims_.z();
 
-  // Counting sort of the points by cell (points outside the lattice are left out), then by voxel
-  // within each cell, so that units come out numbered cell by cell.
+  // Each point's key: its cell, then its voxel within the cell (points outside the lattice are left
+  // out), so that units come out numbered cell by cell.
   std::vector<std::uint32_t> key(points.size());
   std::vector<std::uint32_t> count(cells + 1, 0);
   constexpr std::uint32_t kOutside = std::numeric_limits<std::uint32_t>::max();
@@ -38,30 +38,53 @@ SurfaceUnits::SurfaceUnits(const std::vector<Vec3>& points, const VoxelGrid& lat
     ++count[c + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
+  // A radix sort: by the voxel within the cell, then (stably) by cell, so that points end up by
+  // cell, by voxel, and in input order within a voxel (the result is deterministic).
+  constexpr std::uint32_t kLocal = 1u << (3 * kShift);
+  std::vector<std::uint32_t> by_local;
+  by_local.reserve(count[cells]);
+  {
+    std::vector<std::uint32_t> start(kLocal + 1, 0);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (key[i] != kOutside) ++start[(key[i] & (kLocal - 1)) + 1];
+    for (std::uint32_t l = 0; l < kLocal; ++l) start[l + 1] += start[l];
+    by_local.resize(count[cells]);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (key[i] != kOutside) by_local[start[key[i] & (kLocal - 1)]++] = static_cast<std::uint32_t>(i);
+  }
   point_order_.resize(count[cells]);
   {
     std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (key[i] != kOutside) point_order_[fill[key[i] >> (3 * kShift)]++] = static_cast<std::uint32_t>(i);
+    for (const std::uint32_t i : by_local) point_order_[fill[key[i] >> (3 * kShift)]++] = i;
   }
   cell_begin_.assign(cells + 1, 0);
   unit_begin_.clear();
   for (std::size_t c = 0; c < cells; ++c) {
-    auto first = point_order_.begin() + count[c], last = point_order_.begin() + count[c + 1];
-    // Stable within a voxel: points keep their input order, so the result is deterministic.
-    std::stable_sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
-    for (auto it = first; it != last; ++it)
-      if (it == first || key[*it] != key[*(it - 1)]) {
-        unit_begin_.push_back(static_cast<std::uint32_t>(it - point_order_.begin()));
-        unit_key_.push_back(key[*it]);
+    for (std::uint32_t k = count[c]; k < count[c + 1]; ++k)
+      if (k == count[c] || key[point_order_[k]] != key[point_order_[k - 1]]) {
+        unit_begin_.push_back(k);
+        unit_key_.push_back(key[point_order_[k]]);
       }
     cell_begin_[c + 1] = static_cast<std::uint32_t>(unit_begin_.size());
   }
   unit_begin_.push_back(static_cast<std::uint32_t>(point_order_.size()));
 
-  // The representative: the unit's point nearest its centroid (first in input order on ties).
+  // The representative: the unit's point nearest its centroid (first in input order on ties). The
+  // moments about the lattice's origin, for normals.
   rep_.resize(unit_key_.size());
+  moments_.resize(unit_key_.size());
   for (std::size_t u = 0; u < unit_key_.size(); ++u) {
+    Moments& m = moments_[u];
+    for (auto p = points_begin(u); p != points_end(u); ++p) {
+      const Vec3 q = points[*p] - origin_;
+      for (int k = 0; k < 3; ++k) m.sum[k] += q[k];
+      m.outer[0] += q.x() * q.x();
+      m.outer[1] += q.x() * q.y();
+      m.outer[2] += q.x() * q.z();
+      m.outer[3] += q.y() * q.y();
+      m.outer[4] += q.y() * q.z();
+      m.outer[5] += q.z() * q.z();
+    }
     Vec3 centroid = Vec3::Zero();
     for (auto p = points_begin(u); p != points_end(u); ++p) centroid += points[*p];
     centroid /= weight(u);
@@ -111,19 +134,35 @@ bool SurfaceUnits::any_point_within(const std::vector<Vec3>& points, const Vec3&
   Index3 lo, hi;
   if (!cells_overlapping(p - Vec3::Constant(radius_m), p + Vec3::Constant(radius_m), lo, hi)) return false;
   const double r2 = radius_m * radius_m;
-  for (int z = lo.z(); z <= hi.z(); ++z)
-    for (int y = lo.y(); y <= hi.y(); ++y)
-      for (int x = lo.x(); x <= hi.x(); ++x) {
-        const std::size_t c = cell_linear(Index3(x, y, z));
-        if (cell_begin_[c] == cell_begin_[c + 1]) continue;
-        const std::uint32_t from = unit_begin_[cell_begin_[c]], to = unit_begin_[cell_begin_[c + 1]];
-        for (std::uint32_t i = from; i < to; ++i)
-          if ((points[point_order_[i]] - p).squaredNorm() <= r2) return true;
+  const auto nearest_sq = [&](const Vec3& bmin, double side) {
+    return (p.cwiseMax(bmin).cwiseMin(bmin + Vec3::Constant(side)) - p).squaredNorm();
+  };
+  // Cell by cell, then unit by unit: a unit's voxel holds all its points (at least one), so a voxel
+  // wholly within the ball answers yes and one wholly outside it is passed over; only the voxels
+  // the sphere cuts have their points tested. The answer is the points' own, at a cost set by the
+  // voxels.
+  for (int cz = lo.z(); cz <= hi.z(); ++cz)
+    for (int cy = lo.y(); cy <= hi.y(); ++cy)
+      for (int cx = lo.x(); cx <= hi.x(); ++cx) {
+        const Index3 cell(cx, cy, cz);
+        const std::size_t c = cell_linear(cell);
+        if (cell_begin_[c] == cell_begin_[c + 1] || nearest_sq(cell_min(cell), cell_size()) > r2) continue;
+        for (std::uint32_t u = cell_begin_[c]; u < cell_begin_[c + 1]; ++u) {
+          const std::uint32_t local = unit_key_[u] & ((1u << (3 * kShift)) - 1);
+          const Index3 v((cx << kShift) | static_cast<int>(local & kMask), (cy << kShift) | static_cast<int>((local >> kShift) & kMask),
+                         (cz << kShift) | static_cast<int>(local >> (2 * kShift)));
+          const Vec3 vmin = origin_ + v.cast<double>() * resolution_;
+          if (nearest_sq(vmin, resolution_) > r2) continue;
+          const Vec3 far = (p - vmin).cwiseAbs().cwiseMax((p - vmin - Vec3::Constant(resolution_)).cwiseAbs());
+          if (far.squaredNorm() <= r2) return true;
+          for (auto q = points_begin(u); q != points_end(u); ++q)
+            if ((points[*q] - p).squaredNorm() <= r2) return true;
+        }
       }
   return false;
 }
 
-Vec3 SurfaceUnits::normal(const std::vector<Vec3>& points, std::size_t u, int reach) const {
+Vec3 SurfaceUnits::normal(std::size_t u, int reach) const {
   const Index3 centre = voxel(u);
   std::array<long, 343> small;  // up to r = 3 without a heap allocation
   std::vector<long> large;
@@ -173,21 +212,29 @@ Vec3 SurfaceUnits::normal(const std::vector<Vec3>& points, std::size_t u, int re
             slot[(static_cast<std::size_t>(oz) * side + oy) * side + ox] = w;
           }
         }
-    // Accumulated voxel by voxel in z, y, x order, as before: the same sums to the last bit.
+    // The units' moments, voxel by voxel in z, y, x order: sums, so the cost of a normal is set by
+    // its units, not by their points.
     Vec3 sum = Vec3::Zero();
     Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-    int n = 0;
+    double n = 0.0;
     for (int z = -r; z <= r; ++z)
       for (int y = -r; y <= r; ++y)
         for (int x = -r; x <= r; ++x) {
           const long w = slot[(static_cast<std::size_t>(z + r) * side + (y + r)) * side + (x + r)];
           if (w < 0) continue;
-          for (auto p = points_begin(w); p != points_end(w); ++p) {
-            sum += points[*p];
-            outer += points[*p] * points[*p].transpose();
-            ++n;
-          }
+          const Moments& m = moments_[w];
+          sum += Vec3(m.sum[0], m.sum[1], m.sum[2]);
+          outer(0, 0) += m.outer[0];
+          outer(0, 1) += m.outer[1];
+          outer(0, 2) += m.outer[2];
+          outer(1, 1) += m.outer[3];
+          outer(1, 2) += m.outer[4];
+          outer(2, 2) += m.outer[5];
+          n += weight(w);
         }
+    outer(1, 0) = outer(0, 1);
+    outer(2, 0) = outer(0, 2);
+    outer(2, 1) = outer(1, 2);
     if (n >= 6 || r > reach) {
       if (n < 3) return Vec3::UnitZ();
       const Vec3 mean = sum / n;

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "fcplan/geometry/bidirectional_cast.hpp"
+#include "fcplan/geometry/sight_walk.hpp"
 #include "fcplan/geometry/sparse_occupancy.hpp"
 #include "fcplan/geometry/visibility.hpp"
 #include "fcplan/geometry/voxel_grid.hpp"
@@ -25,7 +25,7 @@ Vec3 uniform(std::mt19937_64& rng, double lo, double hi) {
 
 // Points in view, out of view, and on (or a rounding away from) each of the frustum's boundaries:
 // the four side planes and the range sphere.
-TEST(FrustumTest, WeightInViewAgreesWithCameraInFrustumPointForPoint) {
+TEST(FrustumTest, InViewAgreesWithCameraInFrustumPointForPoint) {
   CameraConfig cc;
   cc.hfov_deg = 75;
   cc.vfov_deg = 55;
@@ -38,7 +38,7 @@ TEST(FrustumTest, WeightInViewAgreesWithCameraInFrustumPointForPoint) {
     const Vec3 eye = uniform(rng, -20, 20);
     const CameraFrame f = CameraFrame::of(0.5 * angle(rng), angle(rng));
     const FrustumTest test(camera, f, eye);
-    WeightedPoints pts;
+    PointArrays pts;
     for (int k = 0; k < 400; ++k) {
       const double depth = 12.0 * unit(rng);
       const double sh = (2 * unit(rng) - 1) * camera.tan_half_hfov(), sv = (2 * unit(rng) - 1) * camera.tan_half_vfov();
@@ -49,19 +49,28 @@ TEST(FrustumTest, WeightInViewAgreesWithCameraInFrustumPointForPoint) {
         case 2: p = eye + depth * (f.forward + sh * f.left + (k % 8 < 4 ? 1 : -1) * camera.tan_half_vfov() * f.up); break;  // top, bottom
         default: p = eye + cc.max_range_m * (f.forward + sh * f.left + sv * f.up).normalized(); break;                       // range
       }
-      pts.push_back(p, static_cast<double>(1 + k % 5));
+      pts.push_back(p);
     }
-    std::uint64_t expected = 0;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
+    // In runs of 1 to 64 points within a word, from any offset, so that groups of 4 meet runs of
+    // every alignment and length.
+    const std::size_t n_points = pts.size();
+    pts.pad_groups();
+    std::vector<char> mask(n_points, 7);
+    for (std::size_t i = 0, n = 1; i < n_points; i += n, n = n % 64 + 1) {
+      n = std::min({n, n_points - i, 64 - i % 64});
+      const auto lo = static_cast<std::uint32_t>(i), hi = static_cast<std::uint32_t>(i + n);
+      const std::uint64_t bits = test.word_bits(pts.x.data(), pts.y.data(), pts.z.data(), lo, hi);
+      for (std::uint32_t k = lo; k < hi; ++k) mask[k] = static_cast<char>((bits >> (k % 64)) & 1u);
+      const std::uint64_t outside = ~((n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1) << (lo % 64));
+      ASSERT_EQ(bits & outside, 0u);
+    }
+    for (std::size_t i = 0; i < n_points; ++i) {
       const Vec3 p(pts.x[i], pts.y[i], pts.z[i]);
       const bool seen = camera.in_frustum(f, eye, p);
       ASSERT_EQ(test.holds(p.x(), p.y(), p.z()), seen) << "pose " << pose << " point " << i;
-      ASSERT_EQ(pts.weight_in_view(test, i, i + 1), seen ? static_cast<std::uint64_t>(pts.w[i]) : 0u)
-          << "pose " << pose << " point " << i;
-      expected += seen ? static_cast<std::uint64_t>(pts.w[i]) : 0u;
+      ASSERT_EQ(mask[i], seen ? 1 : 0) << "pose " << pose << " point " << i;
       (seen ? in : out) += 1;
     }
-    ASSERT_EQ(pts.weight_in_view(test, 0, pts.size()), expected);
   }
   EXPECT_GT(in, 10000);
   EXPECT_GT(out, 10000);
@@ -169,14 +178,15 @@ struct OccludedWorld {
   }
 };
 
-// The live units against brute force: after removals in random batches, a pose's bound is the
-// sum of the points of the live units in its view, and its in-view list is the one that marking
-// the removed units as skipped gives.
-TEST(LiveUnits, BoundsAndInViewListsSkipExactlyTheRemovedUnits) {
+// The live units and the in-view words against brute force: after removals in random batches, a
+// pose's words hold exactly the live units in its view, in ascending words, and their points (the
+// cover's bound) are those units' points.
+TEST(LiveUnitBits, InViewWordsHoldExactlyTheLiveUnitsInView) {
   const OccludedWorld world;
   const SurfaceUnits& units = world.units;
   const VisibilityModel visibility(world.points, units, world.occlusion, world.camera);
-  LiveUnits live(visibility);
+  LiveUnitBits live(units);
+  ASSERT_GE(live.planes(), 2);  // the world's units hold up to a few points: weights need planes
   std::vector<char> removed(units.size(), 0);
   std::mt19937_64 rng(5);
   std::uint64_t in_view_points = 0;
@@ -184,22 +194,42 @@ TEST(LiveUnits, BoundsAndInViewListsSkipExactlyTheRemovedUnits) {
     for (std::size_t k = 0; k < world.poses.size(); k += 7) {
       const Pose& pose = world.poses[k];
       const CameraFrame f = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
-      std::uint64_t expected = 0;
+      UnitSet expected;
+      std::uint64_t expected_points = 0;
       for (std::uint32_t u = 0; u < units.size(); ++u)
-        if (!removed[u] && world.camera.in_frustum(f, pose.position, world.points[units.rep(u)])) expected += units.weight(u);
-      ASSERT_EQ(visibility.frustum_weight(pose, live), expected) << "round " << round << " pose " << k;
-      ASSERT_EQ(visibility.units_in_view(pose, live), visibility.units_in_view(pose, &removed))
-          << "round " << round << " pose " << k;
-      in_view_points += expected;
+        if (!removed[u] && world.camera.in_frustum(f, pose.position, world.points[units.rep(u)])) {
+          expected.push_back(u);
+          expected_points += units.weight(u);
+        }
+      std::vector<ViewWord> words;
+      visibility.in_view_words(pose, live, words);
+      UnitSet got;
+      for (std::size_t w = 0; w < words.size(); ++w) {
+        ASSERT_NE(words[w].todo, 0u);
+        ASSERT_EQ(words[w].seen, 0u);
+        if (w > 0) {
+          ASSERT_LT(words[w - 1].word, words[w].word);
+        }
+        for_each_unit(words[w].word, words[w].todo, [&](std::uint32_t u) { got.push_back(u); });
+      }
+      ASSERT_EQ(got, expected) << "round " << round << " pose " << k;
+      ASSERT_EQ(live.points(words.data(), words.data() + words.size(), true), expected_points);
+      ASSERT_EQ(live.points(words.data(), words.data() + words.size(), false), 0u);
+      // Half of them as seen: the points of those still live.
+      std::uint64_t half = 0;
+      for (ViewWord& v : words) {
+        v.seen = v.todo & 0x5555555555555555ull;
+        for_each_unit(v.word, v.seen, [&](std::uint32_t u) { half += units.weight(u); });
+      }
+      ASSERT_EQ(live.points(words.data(), words.data() + words.size(), false), half);
+      in_view_points += expected_points;
     }
-    // A batch of removals, in no particular order (a pick's credit is ascending; the cover's
-    // later ones need not be).
-    UnitSet gone;
     for (std::uint32_t u = 0; u < units.size(); ++u)
-      if (!removed[u] && rng() % 4 == 0) gone.push_back(u);
-    std::shuffle(gone.begin(), gone.end(), rng);
-    for (std::uint32_t u : gone) removed[u] = 1;
-    live.remove(gone);
+      if (!removed[u] && rng() % 4 == 0) {
+        removed[u] = 1;
+        live.remove(u);
+      }
+    ASSERT_EQ(live.removed(), removed);
   }
   EXPECT_GT(in_view_points, 10000u);
 }
@@ -256,9 +286,10 @@ TEST(LazyCover, EachPickHasTheLargestExactGainOfItsTurn) {
   }
 }
 
-// The cap on evaluations per pick: a pick follows at most cap + batch - 1 new evaluations (the cap
-// is checked between batches), each pick's gain is still its exact gain at its turn, and a cap
-// that is never reached changes nothing.
+// The cap on evaluations per pick: a pick follows at most cap + batch new evaluations (the cap is
+// checked between rounds of evaluations; cap + batch - 1 unless the round that reaches it finds no
+// gain), each pick's gain is still its exact gain at its turn, and a cap that is never reached
+// changes nothing.
 TEST(LazyCover, CapOnEvaluationsPerPickBoundsTheSearchOfEachPick) {
   const OccludedWorld world;
   const SurfaceUnits& units = world.units;
@@ -272,7 +303,7 @@ TEST(LazyCover, CapOnEvaluationsPerPickBoundsTheSearchOfEachPick) {
     free.run(1, stop);
     const int cap = 3;
     // Without a cap the greedy needs more than the cap allows: the check below can fail.
-    ASSERT_GT(free.evaluations(), static_cast<int>(free.picks().size()) * (cap + batch - 1)) << "batch " << batch;
+    ASSERT_GT(free.evaluations(), static_cast<int>(free.picks().size()) * (cap + batch)) << "batch " << batch;
     EXPECT_EQ(free.capped_picks(), 0);
 
     LazyCover capped(visibility, 0.0, batch);
@@ -281,7 +312,7 @@ TEST(LazyCover, CapOnEvaluationsPerPickBoundsTheSearchOfEachPick) {
     capped.run(1, stop);
     ASSERT_GE(capped.covered_points(), stop);
     EXPECT_GT(capped.capped_picks(), 0) << "batch " << batch;
-    EXPECT_LE(capped.evaluations(), static_cast<int>(capped.picks().size()) * (cap + batch - 1)) << "batch " << batch;
+    EXPECT_LE(capped.evaluations(), static_cast<int>(capped.picks().size()) * (cap + batch)) << "batch " << batch;
     std::vector<char> covered(units.size(), 0);
     for (std::size_t k = 0; k < capped.picks().size(); ++k) {
       const std::vector<std::uint64_t> g = exact_gains(seen, world.poses.size(), units, covered);

@@ -3,9 +3,9 @@
 // origin: boundaries at multiples of the resolution) that contain cloud points;
 // the voxels within one voxel of the target point's own voxel (its 26-neighbourhood) do not occlude,
 // so a point is not hidden by the surface it lies on.
-// The occupancy may be stored as bytes (VoxelGrid, from occupancy_grid) or as bits (OccupancyBits,
-// geometry/occupancy_bits.hpp): both hold the same voxels, and line_of_sight / sees are one template
-// over either, so there is one visibility model whichever storage a stage picks.
+// This is the reference walk over a byte grid (VoxelGrid, from occupancy_grid). The coverage metric
+// and the viewpoint stage walk the same voxels over bit bricks with free-box jumps
+// (geometry/sight_walk.hpp, SparseOccupancy), tested against this one.
 #pragma once
 
 #include "fcplan/core/camera.hpp"
@@ -20,8 +20,9 @@ Aabb occupancy_box(const std::vector<Vec3>& points, double resolution_m);
 // An occupancy grid of a cloud at `resolution_m` (1 = a voxel holding at least one point).
 VoxelGrid occupancy_grid(const std::vector<Vec3>& points, double resolution_m);
 
-// Whether the segment eye -> point crosses no occupied voxel of `occupancy` (a VoxelGrid or an
-// OccupancyBits), ignoring the 3x3x3 block of voxels around the point's own voxel.
+// Whether the segment eye -> point crosses no occupied voxel of `occupancy` (a VoxelGrid, or any
+// grid with origin(), resolution(), index_of() and get()), ignoring the 3x3x3 block of voxels
+// around the point's own voxel.
 // The traversal runs from the point towards the eye: a hidden point is usually hidden by the
 // structure it belongs to, a few voxels away, so the walk stops early; from the eye it would first
 // cross metres of free space. The voxels tested are the same either way (up to a segment passing

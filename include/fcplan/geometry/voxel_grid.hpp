@@ -14,6 +14,18 @@ namespace fcplan {
 
 using Index3 = Eigen::Vector3i;
 
+// floor(x) and ceil(x) for |x| < 2^31, through an integer conversion: the baseline x86-64 has no
+// rounding instruction, and std::floor / std::ceil cost a library sequence each (grid indices, and
+// a line of sight makes six floors and up to a few ceils).
+inline int floor_int(double x) {
+  const int i = static_cast<int>(x);
+  return i - (x < i);
+}
+inline int ceil_int(double x) {
+  const int i = static_cast<int>(x);
+  return i + (x > i);
+}
+
 class VoxelGrid {
  public:
   VoxelGrid() = default;
@@ -63,7 +75,7 @@ class VoxelGrid {
 // Amanatides-Woo traversal of the voxels that the segment a -> b crosses, in order from a.
 // `visit(const Index3&)` returns true to continue, false to stop; the function returns false when
 // the visitor stopped it. Voxels outside the grid are visited too (the visitor decides).
-// `Grid` is a VoxelGrid or any grid with the same `origin()` and `resolution()` (OccupancyBits).
+// `Grid` is a VoxelGrid or any grid with the same `origin()` and `resolution()`.
 template <class Grid, class Visitor>
 bool traverse_segment(const Grid& grid, const Vec3& a, const Vec3& b, Visitor&& visit);
 
