@@ -45,6 +45,7 @@ int run_and_write(const PlanRequest& rq) {
   options.eval_cloud = rq.eval_cloud;
   options.on_setup = [&](const ScenePlan& s) {
     for (const auto& d : s.derived) spdlog::info("derived {}", d.text());
+    for (const auto& o : s.camera_overrides) spdlog::info("{}", o);
     spdlog::info("{}: {} points, planning", name, rq.cloud.points.size());
   };
   options.on_stage = [&](PipelineStage stage, const Plan& p) { log_stage(stage, p, rq.source.read_ms); };

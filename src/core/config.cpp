@@ -7,6 +7,9 @@
 #include <optional>
 #include <sstream>
 
+#include "fcplan/core/angles.hpp"
+#include "fcplan/core/camera_models.hpp"
+#include "fcplan/core/camera_setup.hpp"
 #include "fcplan/core/error.hpp"
 
 namespace fcplan {
@@ -73,13 +76,76 @@ class Checker {
 
 }  // namespace
 
+double CameraConfig::hfov() const {
+  if (hfov_deg) return *hfov_deg;
+  if (has_datasheet()) return rad2deg(2.0 * std::atan(*sensor_width_mm / (2.0 * *focal_length_mm)));
+  return kHfovDeg;
+}
+
+double CameraConfig::vfov() const {
+  if (vfov_deg) return *vfov_deg;
+  if (has_datasheet()) return rad2deg(2.0 * std::atan(*sensor_height_mm / (2.0 * *focal_length_mm)));
+  return kVfovDeg;
+}
+
+std::optional<double> CameraConfig::pixel_pitch_mm() const {
+  if (!has_datasheet()) return std::nullopt;
+  return std::max(*sensor_width_mm / *image_width_px, *sensor_height_mm / *image_height_px);
+}
+
+std::optional<double> CameraConfig::gsd_mm_per_px(double depth_m) const {
+  const auto pitch = pixel_pitch_mm();
+  if (!pitch) return std::nullopt;
+  return 1000.0 * depth_m * *pitch / *focal_length_mm;
+}
+
 void CameraConfig::validate(std::vector<std::string>& problems) const {
   Checker c(problems, "camera");
-  c.in_open("hfov_deg", hfov_deg, 0.0, 180.0);
-  c.in_open("vfov_deg", vfov_deg, 0.0, 180.0);
-  c.positive("max_range_m", max_range_m);
-  c.in_closed("pitch_min_deg", pitch_min_deg, -90.0, 90.0);
-  c.in_closed("pitch_max_deg", pitch_max_deg, -90.0, 90.0);
+  const CameraModel* row = model ? find_camera_model(*model) : nullptr;
+  if (model && !row) {
+    const std::string near = closest_camera_model(*model);
+    problems.push_back("camera.model = \"" + *model + "\" is not in the camera table" +
+                       (near.empty() ? "" : "; did you mean \"" + near + "\"?") +
+                       " (`fcplan config --cameras` lists them; or give the camera's datasheet values)");
+  }
+  if (sensor_width_mm) c.positive("sensor_width_mm", *sensor_width_mm);
+  if (sensor_height_mm) c.positive("sensor_height_mm", *sensor_height_mm);
+  if (focal_length_mm) c.positive("focal_length_mm", *focal_length_mm);
+  if (image_width_px) c.at_least("image_width_px", *image_width_px, 1);
+  if (image_height_px) c.at_least("image_height_px", *image_height_px, 1);
+  // Without a model, a datasheet is all five values or none: a field of view from half of one
+  // would be a guess.
+  const bool any = sensor_width_mm || sensor_height_mm || focal_length_mm || image_width_px || image_height_px;
+  if (!model && any && !has_datasheet()) {
+    std::string missing;
+    const auto need = [&](const char* name, bool set) {
+      if (!set) missing += std::string(missing.empty() ? "" : ", ") + "camera." + name;
+    };
+    need("sensor_width_mm", sensor_width_mm.has_value());
+    need("sensor_height_mm", sensor_height_mm.has_value());
+    need("focal_length_mm", focal_length_mm.has_value());
+    need("image_width_px", image_width_px.has_value());
+    need("image_height_px", image_height_px.has_value());
+    problems.push_back("the camera's datasheet is incomplete: " + missing +
+                       " unset; give all five datasheet values, or camera.model, or none (hfov_deg/vfov_deg alone)");
+  }
+  if (hfov_deg) c.in_open("hfov_deg", *hfov_deg, 0.0, 180.0);
+  if (vfov_deg) c.in_open("vfov_deg", *vfov_deg, 0.0, 180.0);
+  if (max_range_m) c.positive("max_range_m", *max_range_m);
+  if (pitch_min_deg) c.in_closed("pitch_min_deg", *pitch_min_deg, -90.0, 90.0);
+  if (pitch_max_deg) c.in_closed("pitch_max_deg", *pitch_max_deg, -90.0, 90.0);
+}
+
+void CaptureConfig::validate(std::vector<std::string>& problems) const {
+  Checker c(problems, "capture");
+  if (gsd_mm_per_px) c.positive("gsd_mm_per_px", *gsd_mm_per_px);
+  c.in_closed("front_overlap", front_overlap, 0.0, 0.95);
+  if (interval_s) c.positive("interval_s", *interval_s);
+  c.at_least("min_views", min_views, 1);
+  if (min_views > kMaxViews) c.fail("capture.min_views must be <= " + std::to_string(kMaxViews) + ", got " + std::to_string(min_views));
+  c.in_closed("min_triangulation_deg", min_triangulation_deg, 0.0, 90.0);
+  c.non_negative("advanced.min_photo_interval_s", advanced.min_photo_interval_s);
+  c.at_least("advanced.footprint_rays", advanced.footprint_rays, 2);
 }
 
 double SceneConfig::flight_floor_m() const {
@@ -189,9 +255,10 @@ void check_viewpoint_rules(const CameraConfig& camera, const SceneConfig& scene,
   // The repair rounds try poses down to the nearest share of D; a D from which even that is out of
   // the camera's range sees nothing.
   const double nearest = vp.advanced.update_rounds > 0 ? kRepairDistanceShares[std::size(kRepairDistanceShares) - 1] : 1.0;
-  if (camera.max_range_m > 0.0 && nearest * d >= camera.max_range_m) {
+  const double range = camera.range();
+  if (range > 0.0 && nearest * d >= range) {
     std::ostringstream m;
-    m << "viewpoints.distance_m = " << d << " is too far for camera.max_range_m = " << camera.max_range_m
+    m << "viewpoints.distance_m = " << d << " is too far for camera.max_range_m = " << range
       << ": even the nearest poses tried (" << nearest << " D" << (vp.advanced.update_rounds > 0 ? ", in the repair rounds" : "")
       << ") see none of the surface; lower distance_m or raise max_range_m";
     problems.push_back(m.str());
@@ -205,9 +272,47 @@ void check_viewpoint_rules(const CameraConfig& camera, const SceneConfig& scene,
   }
 }
 
-void check_camera_rules(const CameraConfig& camera, std::vector<std::string>& problems) {
-  if (camera.pitch_min_deg > camera.pitch_max_deg)
-    problems.push_back("camera.pitch_min_deg must not exceed camera.pitch_max_deg");
+void check_camera_rules(const CameraConfig& camera_in, std::vector<std::string>& problems) {
+  CameraConfig camera = camera_in;
+  resolve_camera(camera);
+  if (camera.pitch_min() > camera.pitch_max()) {
+    std::ostringstream m;
+    m << "camera.pitch_min_deg = " << camera.pitch_min() << " must not exceed camera.pitch_max_deg = " << camera.pitch_max();
+    problems.push_back(m.str());
+  }
+}
+
+// The GSD goal needs the camera's datasheet, and sets the viewpoint distance and the camera's range:
+// a distance or range given besides it must be the one it derives (a plan's own config.yaml holds
+// all three).
+void check_capture_rules(const CameraConfig& camera_in, const CaptureConfig& capture, const ViewpointConfig& vp,
+                         std::vector<std::string>& problems) {
+  if (!capture.gsd_mm_per_px || !(*capture.gsd_mm_per_px > 0.0)) return;
+  CameraConfig camera = camera_in;
+  resolve_camera(camera);
+  const auto d = gsd_distances(camera, capture);
+  if (!d) {
+    problems.push_back("capture.gsd_mm_per_px needs the camera's datasheet: set camera.model (`fcplan config --cameras`) "
+                       "or camera.sensor_width_mm, sensor_height_mm, focal_length_mm, image_width_px and image_height_px");
+    return;
+  }
+  constexpr double kSame = 1e-3;  // relative: a derived value copied with four decimals is the same
+  const auto clash = [&](const char* key, const std::optional<double>& given, double derived) {
+    if (!given || std::abs(*given - derived) <= kSame * derived) return;
+    std::ostringstream m;
+    m << "capture.gsd_mm_per_px = " << *capture.gsd_mm_per_px << " and " << key << " = " << *given
+      << " are both set: the GSD sets " << key << " (" << derived << " with this camera); unset one of the two";
+    problems.push_back(m.str());
+  };
+  clash("viewpoints.distance_m", vp.distance_m, d->distance_m);
+  clash("camera.max_range_m", camera_in.max_range_m, d->range_m);
+}
+
+// A stage works with a resolved camera: a model's values filled in (plan_scene does it).
+void require_resolved_camera(const CameraConfig& camera, std::vector<std::string>& problems) {
+  if (camera.model && find_camera_model(*camera.model) && !camera.has_datasheet())
+    problems.push_back("camera.model = " + *camera.model +
+                       " is not resolved into the camera's values: call resolve_camera (plan_scene does) before a stage");
 }
 
 // The scene values every stage that flies or sees needs.
@@ -230,7 +335,9 @@ PlanningStageConfig::PlanningStageConfig(const PlannerConfig& c)
     : seed(c.seed), scene(c.scene), limits(c.limits), planning(c.planning) {}
 TrajectoryStageConfig::TrajectoryStageConfig(const PlannerConfig& c)
     : camera(c.camera), scene(c.scene), limits(c.limits), trajectory(c.trajectory) {}
-EvalStageConfig::EvalStageConfig(const PlannerConfig& c) : camera(c.camera), scene(c.scene), eval(c.eval) {}
+EvalStageConfig::EvalStageConfig(const PlannerConfig& c)
+    : camera(c.camera), scene(c.scene), eval(c.eval), capture(c.capture) {}
+CaptureStageConfig::CaptureStageConfig(const PlannerConfig& c) : camera(c.camera), capture(c.capture) {}
 
 void ViewpointStageConfig::validate() const {
   std::vector<std::string> problems;
@@ -240,6 +347,7 @@ void ViewpointStageConfig::validate() const {
   eval.validate(problems);
   check_camera_rules(camera, problems);
   check_viewpoint_rules(camera, scene, viewpoints, problems);
+  require_resolved_camera(camera, problems);
   require_scene(scene, problems);
   Checker v(problems, "viewpoints");
   v.is_set("distance_m", viewpoints.distance_m);
@@ -266,6 +374,7 @@ void TrajectoryStageConfig::validate() const {
   limits.validate(problems);
   trajectory.validate(problems);
   check_camera_rules(camera, problems);
+  require_resolved_camera(camera, problems);
   require_scene(scene, problems);
   throw_if_any(problems);
 }
@@ -275,14 +384,26 @@ void EvalStageConfig::validate() const {
   camera.validate(problems);
   scene.validate(problems);
   eval.validate(problems);
+  capture.validate(problems);
   check_camera_rules(camera, problems);
+  require_resolved_camera(camera, problems);
   Checker(problems, "eval").is_set("voxel_m", eval.voxel_m);
+  throw_if_any(problems);
+}
+
+void CaptureStageConfig::validate() const {
+  std::vector<std::string> problems;
+  camera.validate(problems);
+  capture.validate(problems);
+  check_camera_rules(camera, problems);
+  require_resolved_camera(camera, problems);
   throw_if_any(problems);
 }
 
 void PlannerConfig::validate() const {
   std::vector<std::string> problems;
   camera.validate(problems);
+  capture.validate(problems);
   scene.validate(problems);
   limits.validate(problems);
   skeleton.validate(problems);
@@ -291,7 +412,16 @@ void PlannerConfig::validate() const {
   trajectory.validate(problems);
   eval.validate(problems);
   check_camera_rules(camera, problems);
-  check_viewpoint_rules(camera, scene, viewpoints, problems);
+  check_capture_rules(camera, capture, viewpoints, problems);
+  // The viewpoint rules on the distance and range the run will use (a GSD derives both).
+  CameraConfig effective_camera = camera;
+  resolve_camera(effective_camera);
+  ViewpointConfig effective_viewpoints = viewpoints;
+  if (const auto d = gsd_distances(effective_camera, capture)) {
+    if (!effective_camera.max_range_m) effective_camera.max_range_m = d->range_m;
+    if (!effective_viewpoints.distance_m) effective_viewpoints.distance_m = d->distance_m;
+  }
+  check_viewpoint_rules(effective_camera, scene, effective_viewpoints, problems);
   throw_if_any(problems);
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -113,6 +114,7 @@ const char* type_name(const int&) { return "a whole number"; }
 const char* type_name(const std::uint64_t&) { return "a non-negative whole number"; }
 const char* type_name(const bool&) { return "true or false"; }
 const char* type_name(const Vec3&) { return "three numbers [x, y, z]"; }
+const char* type_name(const std::string&) { return "a name"; }
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 std::string type_name(const E&) {
   std::string out;
@@ -134,6 +136,21 @@ std::string to_text(double v) {
 std::string to_text(int v) { return std::to_string(v); }
 std::string to_text(std::uint64_t v) { return std::to_string(v); }
 std::string to_text(bool v) { return v ? "true" : "false"; }
+// A YAML double-quoted scalar.
+std::string to_text(const std::string& v) {
+  std::string out = "\"";
+  for (const char c : v) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      out += hex;
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 std::string to_text(E v) {
   return "\"" + std::string(enum_name(v)) + "\"";

@@ -97,6 +97,7 @@ json plan_report(const ScenePlan& s, std::size_t points, const PlanSource& sourc
   json derived = json::array();
   for (const DerivedValue& d : s.derived) derived.push_back(d.text());
   report["derived_parameters"] = derived;
+  report["camera_overrides"] = s.camera_overrides;
   const Skeleton& sk = plan.decomposition.skeleton;
   const auto& vr = plan.viewpoints;
   report["counts"] = {{"points", points},

@@ -170,9 +170,9 @@ std::string script_safe(const json& j) {
 }  // namespace
 
 void ViewData::set_camera(const CameraConfig& camera) {
-  hfov_deg = camera.hfov_deg;
-  vfov_deg = camera.vfov_deg;
-  max_range_m = camera.max_range_m;
+  hfov_deg = camera.hfov();
+  vfov_deg = camera.vfov();
+  max_range_m = camera.range();
 }
 
 void ViewData::set_skeleton(const Skeleton& skeleton) {

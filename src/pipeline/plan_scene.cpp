@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "fcplan/core/camera_setup.hpp"
 #include "fcplan/core/error.hpp"
 #include "fcplan/geometry/point_spacing.hpp"
 
@@ -55,7 +56,10 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
   s.bounds = bounds_of(cloud.points);
   s.spacing_m = median_spacing(cloud.points, 20000);
   s.local_config = s.frame.to_local(config);
-  s.derived = fit_defaults_to_scene(s.local_config, s.bounds, s.spacing_m, s.frame);
+  CameraSetup camera = resolve_capture(s.local_config);
+  s.derived = std::move(camera.derived);
+  s.camera_overrides = std::move(camera.overrides);
+  for (DerivedValue& d : fit_defaults_to_scene(s.local_config, s.bounds, s.spacing_m, s.frame)) s.derived.push_back(std::move(d));
   s.local_config.validate();  // the derived values against the ones the user set
   if (s.local_config.scene.start_m) check_start_near(s);
   // What the run used, in the input frame: `fcplan plan CLOUD -c <plan>/config.yaml` plans the same.
@@ -80,6 +84,7 @@ eval::Metrics evaluate_scene(const SurfaceCloud& cloud, const std::vector<TimedP
                              const std::vector<Pose>& viewpoints, const PlannerConfig& config) {
   const LocalFrame frame{cloud.offset_m};
   PlannerConfig local = frame.to_local(config);
+  resolve_capture(local);
   fit_eval_to_scene(local.eval, bounds_of(cloud.points));
   std::vector<TimedPose> traj(trajectory);
   for (auto& t : traj) t.pose = frame.to_local(t.pose);

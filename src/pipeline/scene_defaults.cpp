@@ -68,7 +68,7 @@ std::vector<DerivedValue> fit_defaults_to_scene(PlannerConfig& config, const Aab
   // Viewpoint distance: the paper's 8 m (with an 11 m range) for 70-100 m structures and 6 m for
   // the 38 m statue; about 15 % of the size, and always inside the camera's range.
   if (!vp.distance_m) {
-    const double d = std::min(0.73 * config.camera.max_range_m, std::max(1.5, 0.15 * size));
+    const double d = std::min(0.73 * config.camera.range(), std::max(1.5, 0.15 * size));
     vp.distance_m = std::round(d * 10) / 10;
     notes.push_back({"viewpoints.distance_m", number(*vp.distance_m), size_text + " and camera range"});
   }

@@ -104,15 +104,15 @@ std::vector<std::string> violations_of(const TrajectoryChecks& c, const Trajecto
   if (c.max_yaw_rate_radps > over * l.yaw_rate_max_radps)
     out.push_back(exceeded("yaw rate", c.max_yaw_rate_radps, "rad/s", c.max_yaw_rate_t_s, at(c.max_yaw_rate_t_s),
                            l.yaw_rate_max_radps, "limits.yaw_rate_max_radps"));
-  const double lo = deg2rad(config.camera.pitch_min_deg), hi = deg2rad(config.camera.pitch_max_deg);
+  const double lo = deg2rad(config.camera.pitch_min()), hi = deg2rad(config.camera.pitch_max());
   const double slack = config.trajectory.advanced.limit_tolerance * std::max(std::abs(lo), std::abs(hi));
   if (c.min_pitch_rad < lo - slack || c.max_pitch_rad > hi + slack) {
     std::ostringstream s;
     s.setf(std::ios::fixed);
     s.precision(1);
     s << "gimbal pitch leaves its range: " << rad2deg(c.min_pitch_rad) << " .. " << rad2deg(c.max_pitch_rad)
-      << " deg against camera.pitch_min_deg .. camera.pitch_max_deg = " << config.camera.pitch_min_deg << " .. "
-      << config.camera.pitch_max_deg << " deg";
+      << " deg against camera.pitch_min_deg .. camera.pitch_max_deg = " << config.camera.pitch_min() << " .. "
+      << config.camera.pitch_max() << " deg";
     out.push_back(s.str());
   }
   if (c.min_clearance_m < config.scene.drone_radius_m) {

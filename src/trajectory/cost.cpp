@@ -72,8 +72,8 @@ TrajectoryCost::TrajectoryCost(const TrajectoryProblem& problem, const Trajector
   j_max_ = config.limits.j_max_mps3;
   pitch_rate_max_ = config.limits.pitch_rate_max_radps;
   yaw_rate_max_ = config.limits.yaw_rate_max_radps;
-  pitch_min_ = deg2rad(config.camera.pitch_min_deg);
-  pitch_max_ = deg2rad(config.camera.pitch_max_deg);
+  pitch_min_ = deg2rad(config.camera.pitch_min());
+  pitch_max_ = deg2rad(config.camera.pitch_max());
   knots_ = problem.knots;
   durations_ = problem.durations;
 }

@@ -295,7 +295,7 @@ TrajectoryResult optimise_trajectory(const CoveragePath& path, const VoxelGrid& 
   MinimumJerk minco;
   minco.solve(knots, durations);
   result.trajectory = minco.trajectory();
-  result.trajectory.set_pitch_range(deg2rad(config.camera.pitch_min_deg), deg2rad(config.camera.pitch_max_deg));
+  result.trajectory.set_pitch_range(deg2rad(config.camera.pitch_min()), deg2rad(config.camera.pitch_max()));
   result.repair_ms = ms_since(t2);
   result.time_ms = ms_since(t0);
 

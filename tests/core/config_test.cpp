@@ -29,7 +29,7 @@ TEST(ConfigFile, ReadsSectionsAndOverrides) {
   PlannerConfig c;
   io::apply_config_text(c, "seed: 7\ncamera:\n  max_range_m: 8\nscene:\n  start_m: [10, 0, 0]\n", "test.yaml");
   EXPECT_EQ(c.seed, 7u);
-  EXPECT_DOUBLE_EQ(c.camera.max_range_m, 8.0);
+  EXPECT_DOUBLE_EQ(*c.camera.max_range_m, 8.0);
   EXPECT_DOUBLE_EQ(c.scene.start_m->x(), 10.0);
   io::apply_override(c, "planning.refine=false");
   EXPECT_FALSE(c.planning.refine);

@@ -59,7 +59,7 @@ TEST(Coverage, WallHidesThePointBehindItNotTheOneBeside) {
 TEST(Coverage, JustInsideAndJustOutsideEachFrustumPlaneAndTheRange) {
   CameraConfig cc;  // 75 x 55 deg
   cc.max_range_m = 11.0;
-  const double th = std::tan(deg2rad(cc.hfov_deg / 2)), tv = std::tan(deg2rad(cc.vfov_deg / 2));
+  const double th = std::tan(deg2rad(cc.hfov() / 2)), tv = std::tan(deg2rad(cc.vfov() / 2));
   // A camera at (1, 2, 3) looking along +x; test points at depth 5, each on its own ray.
   const Vec3 eye(1, 2, 3);
   std::vector<Vec3> cloud;

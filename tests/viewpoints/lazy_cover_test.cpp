@@ -47,7 +47,7 @@ TEST(FrustumTest, WeightInViewAgreesWithCameraInFrustumPointForPoint) {
         case 0: p = eye + uniform(rng, -12, 12); break;                                            // anywhere
         case 1: p = eye + depth * (f.forward + (k % 8 < 4 ? 1 : -1) * camera.tan_half_hfov() * f.left + sv * f.up); break;  // side planes
         case 2: p = eye + depth * (f.forward + sh * f.left + (k % 8 < 4 ? 1 : -1) * camera.tan_half_vfov() * f.up); break;  // top, bottom
-        default: p = eye + cc.max_range_m * (f.forward + sh * f.left + sv * f.up).normalized(); break;                       // range
+        default: p = eye + cc.range() * (f.forward + sh * f.left + sv * f.up).normalized(); break;                       // range
       }
       pts.push_back(p, static_cast<double>(1 + k % 5));
     }

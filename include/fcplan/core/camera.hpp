@@ -27,12 +27,13 @@ struct CameraFrame {
 
 class Camera {
  public:
+  // The config's effective values (CameraConfig's accessors: a model must have been resolved).
   explicit Camera(const CameraConfig& c)
-      : tan_h_(std::tan(deg2rad(c.hfov_deg) / 2.0)),
-        tan_v_(std::tan(deg2rad(c.vfov_deg) / 2.0)),
-        range_(c.max_range_m),
-        pitch_min_(deg2rad(c.pitch_min_deg)),
-        pitch_max_(deg2rad(c.pitch_max_deg)) {}
+      : tan_h_(std::tan(deg2rad(c.hfov()) / 2.0)),
+        tan_v_(std::tan(deg2rad(c.vfov()) / 2.0)),
+        range_(c.range()),
+        pitch_min_(deg2rad(c.pitch_min())),
+        pitch_max_(deg2rad(c.pitch_max())) {}
 
   double max_range() const { return range_; }
   double tan_half_hfov() const { return tan_h_; }

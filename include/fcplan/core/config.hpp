@@ -40,17 +40,79 @@ constexpr std::string_view enum_name(E value) {
   return "?";
 }
 
-// The camera model (BENCHMARK.md: 75 x 55 deg FoV, gimbal pitch [-85, 70] deg).
+// The camera (BENCHMARK.md: 75 x 55 deg FoV, gimbal pitch [-85, 70] deg), given in one of three ways:
+//  - by name: `model` fills every datasheet field and the gimbal's pitch range from the camera table
+//    (core/camera_models.hpp) where the user left them unset; values set explicitly win;
+//  - by its datasheet: the sensor's size, the focal length and the image size in pixels (all five),
+//    from which the field of view follows, and the ground sampling distance (GSD) can be computed;
+//  - by its angles alone (hfov_deg, vfov_deg): a camera without a datasheet has no GSD figures.
+// Unset angles and range fall back to the benchmark camera's. resolve_camera (camera_setup.hpp)
+// fills the fields and says where each came from; the accessors below give the effective values
+// of a config whose model has been resolved.
 struct CameraConfig {
-  double hfov_deg = 75.0;
-  double vfov_deg = 55.0;
-  double max_range_m = 11.0;
-  double pitch_min_deg = -85.0;
-  double pitch_max_deg = 70.0;
+  std::optional<std::string> model;          // a row of `fcplan config --cameras`
+  std::optional<double> sensor_width_mm;     // the sensor's active area
+  std::optional<double> sensor_height_mm;
+  std::optional<double> focal_length_mm;     // the lens's real (not 35 mm equivalent) focal length
+  std::optional<int> image_width_px;         // the photo's size in pixels
+  std::optional<int> image_height_px;
+  std::optional<double> hfov_deg;            // unset: from the datasheet, else 75
+  std::optional<double> vfov_deg;            // unset: from the datasheet, else 55
+  std::optional<double> max_range_m;         // unset: from capture.gsd_mm_per_px, else 11
+  std::optional<double> pitch_min_deg;       // the gimbal's pitch range; unset: the model's, else -85
+  std::optional<double> pitch_max_deg;       //   ... else 70
+
+  static constexpr double kHfovDeg = 75.0, kVfovDeg = 55.0, kRangeM = 11.0, kPitchMinDeg = -85.0, kPitchMaxDeg = 70.0;
+
+  // All five datasheet fields are set.
+  bool has_datasheet() const {
+    return sensor_width_mm && sensor_height_mm && focal_length_mm && image_width_px && image_height_px;
+  }
+  // The effective values: as set, else from the datasheet, else the benchmark camera's.
+  double hfov() const;
+  double vfov() const;
+  double range() const { return max_range_m.value_or(kRangeM); }
+  double pitch_min() const { return pitch_min_deg.value_or(kPitchMinDeg); }
+  double pitch_max() const { return pitch_max_deg.value_or(kPitchMaxDeg); }
+  // The larger of the pixel's two sides on the sensor (mm); empty without a datasheet.
+  std::optional<double> pixel_pitch_mm() const;
+  // The GSD (mm per pixel) on a surface facing the camera at `depth_m` along the optical axis:
+  // depth x pixel pitch / focal length. Empty without a datasheet.
+  std::optional<double> gsd_mm_per_px(double depth_m) const;
 
   template <class V> void visit(V&& v) {
+    v("model", model); v("sensor_width_mm", sensor_width_mm); v("sensor_height_mm", sensor_height_mm);
+    v("focal_length_mm", focal_length_mm); v("image_width_px", image_width_px); v("image_height_px", image_height_px);
     v("hfov_deg", hfov_deg); v("vfov_deg", vfov_deg); v("max_range_m", max_range_m);
     v("pitch_min_deg", pitch_min_deg); v("pitch_max_deg", pitch_max_deg);
+  }
+  void validate(std::vector<std::string>& problems) const;
+};
+
+// The photos the flight takes (the photo schedule) and what a reconstruction needs of them.
+struct CaptureConfig {
+  static constexpr int kMaxViews = 10;  // the largest min_views
+
+  std::optional<double> gsd_mm_per_px;  // the goal: sets viewpoints.distance_m (where a pixel covers
+                                        // this on a surface facing the camera) and camera.max_range_m
+                                        // (where it covers 1.25 times this); needs the camera's datasheet
+  double front_overlap = 0.7;           // consecutive photos' footprints on the surface share this much
+  std::optional<double> interval_s;     // instead: a photo every interval_s (besides those at viewpoints)
+  int min_views = 1;                    // K: a point counts as covered once K photos see it
+  double min_triangulation_deg = 10.0;  // ... two of which differ in viewing direction by this (0 = off)
+
+  struct Advanced {
+    double min_photo_interval_s = 0.5;  // no two photos closer in time (at most two a second); only two
+                                        // viewpoints closer than this keep both of theirs
+    int footprint_rays = 12;            // rays across the image's width (the height in proportion) that
+                                        // sample a photo's footprint on the surface for the overlap
+  } advanced;
+
+  template <class V> void visit(V&& v) {
+    v("gsd_mm_per_px", gsd_mm_per_px); v("front_overlap", front_overlap); v("interval_s", interval_s);
+    v("min_views", min_views); v("min_triangulation_deg", min_triangulation_deg);
+    Advanced& a = advanced;
+    v("advanced.min_photo_interval_s", a.min_photo_interval_s); v("advanced.footprint_rays", a.footprint_rays);
   }
   void validate(std::vector<std::string>& problems) const;
 };
@@ -297,9 +359,19 @@ struct EvalStageConfig {
   CameraConfig camera;
   SceneConfig scene;  // the drone radius of the clearance figure
   EvalConfig eval;
+  CaptureConfig capture;  // the photo figures: K, the triangulation angle, the GSD goal
 
   EvalStageConfig() = default;
   EvalStageConfig(const PlannerConfig& config);  // NOLINT
+  void validate() const;
+};
+
+struct CaptureStageConfig {
+  CameraConfig camera;
+  CaptureConfig capture;
+
+  CaptureStageConfig() = default;
+  CaptureStageConfig(const PlannerConfig& config);  // NOLINT
   void validate() const;
 };
 
@@ -307,6 +379,7 @@ struct EvalStageConfig {
 struct PlannerConfig {
   std::uint64_t seed = 1;
   CameraConfig camera;
+  CaptureConfig capture;
   SceneConfig scene;
   LimitsConfig limits;
   SkeletonConfig skeleton;
@@ -317,7 +390,7 @@ struct PlannerConfig {
 
   // Visits each section as (name, struct).
   template <class V> void visit_sections(V&& v) {
-    v("camera", camera); v("scene", scene); v("limits", limits); v("skeleton", skeleton);
+    v("camera", camera); v("capture", capture); v("scene", scene); v("limits", limits); v("skeleton", skeleton);
     v("viewpoints", viewpoints); v("planning", planning); v("trajectory", trajectory);
     v("eval", eval);
   }

@@ -2,7 +2,9 @@
 // (the command line, the Python module, a program linking the library). It
 //   1. checks the config (ConfigError naming every bad field once);
 //   2. moves the config into the cloud's local frame (frame.hpp);
-//   3. derives each value the user left unset from the cloud (scene_defaults.hpp) and reports it;
+//   3. fills in the camera from its model and datasheet, the viewpoint distance and camera range
+//      from the GSD goal (core/camera_setup.hpp), then derives each value the user left unset from
+//      the cloud (scene_defaults.hpp), and reports each;
 //   4. refuses hopeless settings before any stage runs (a start kilometres from the structure);
 //   5. runs the pipeline (pipeline.hpp) and, unless told not to, evaluates the plan.
 // Values in, a ScenePlan out; no I/O.
@@ -10,6 +12,7 @@
 
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "fcplan/core/config.hpp"
@@ -40,6 +43,7 @@ struct ScenePlan {
   PlannerConfig config;               // what the run used, every value set, in the input frame
   PlannerConfig local_config;         // the same in the local frame (what the stages got)
   std::vector<DerivedValue> derived;  // each value plan_scene filled in, in order
+  std::vector<std::string> camera_overrides;  // values set explicitly that differ from camera.model's
   Plan plan;                          // local frame
   std::optional<eval::Metrics> metrics;  // unless SceneOptions::evaluate is false
   std::size_t eval_points = 0;        // points of the evaluation cloud

@@ -8,18 +8,11 @@
 #include <vector>
 
 #include "fcplan/core/config.hpp"
+#include "fcplan/core/derived_value.hpp"
 #include "fcplan/core/types.hpp"
 #include "fcplan/pipeline/frame.hpp"
 
 namespace fcplan {
-
-// One value plan_scene filled in, and why.
-struct DerivedValue {
-  std::string key;     // "section.field"
-  std::string value;   // as set, in the input frame
-  std::string reason;
-  std::string text() const { return key + " = " + value + " (" + reason + ")"; }
-};
 
 // Sets every unset scene-dependent field of `config` and returns one entry per value set.
 // `config` and `bounds` are in the local frame; the entries name values in the input frame
