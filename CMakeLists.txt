@@ -79,7 +79,7 @@ fcplan_layer(core DIRS core PUBLIC Eigen3::Eigen TBB::tbb)
 target_compile_definitions(fcplan_core PUBLIC FCPLAN_VERSION="${PROJECT_VERSION}")
 fcplan_layer(geometry DIRS geometry PUBLIC fcplan_core PRIVATE nanoflann::nanoflann)
 # The stages of the paper's Fig. 2, the metric, and the synthetic test worlds.
-fcplan_layer(stages DIRS skeleton viewpoints planning trajectory eval scenes
+fcplan_layer(stages DIRS skeleton viewpoints planning trajectory capture eval scenes
   PUBLIC fcplan_geometry PRIVATE nanoflann::nanoflann ${LBFGS_LIBRARY})
 target_include_directories(fcplan_stages PRIVATE ${LBFGS_INCLUDE_DIR})
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -25,6 +25,10 @@ void log_stage(PipelineStage stage, const Plan& p, double read_ms) {
     case PipelineStage::kTrajectory:
       spdlog::info("trajectory: {:.1f} s of flight ({:.1f} ms)", p.trajectory->execution_time_s, p.trajectory->time_ms);
       break;
+    case PipelineStage::kPhotos:
+      spdlog::info("photos: {} ({} at viewpoints, {} between; {:.1f} ms)", p.photos->photos.size(),
+                   p.photos->at_viewpoints, p.photos->between, p.photos->time_ms);
+      break;
   }
 }
 

@@ -60,6 +60,31 @@ json planning_json(const PlanningResult& pr, const PlanningConfig& config) {
             {"length_before_refine_m", st.length_before_refine_m}}}};
 }
 
+// report.json "capture": the schedule's counts and the photos' figures on the evaluation cloud.
+json capture_json(const Plan& plan, const std::optional<eval::CaptureMetrics>& metrics) {
+  if (!plan.photos) return nullptr;
+  const PhotoSchedule& ps = *plan.photos;
+  json c = {{"photos", ps.photos.size()}, {"at_viewpoints", ps.at_viewpoints}, {"between_viewpoints", ps.between},
+            {"short_overlaps", ps.short_overlaps}, {"min_overlap", ps.min_overlap}};
+  if (!metrics) return c;
+  const eval::CaptureMetrics& m = *metrics;
+  c["photos_per_s"] = m.duration_s > 0.0 ? json(static_cast<double>(m.photos) / m.duration_s) : json(nullptr);
+  c["max_photos_in_1_s"] = m.max_photos_per_s;
+  c["seen_from_at_least_percent"] = {{"1", m.seen_1}, {"2", m.seen_2}, {"3", m.seen_3}};
+  c["min_views"] = m.min_views;
+  c["min_triangulation_deg"] = m.min_triangulation_deg;
+  c["covered_percent"] = m.covered;
+  c["median_spread_deg"] = opt(m.median_spread_deg);
+  c["median_incidence_deg"] = opt(m.median_incidence_deg);
+  c["incidence_over_60_percent"] = opt(m.incidence_over_60);
+  if (m.gsd)
+    c["gsd_mm_per_px"] = {{"median", m.gsd->median}, {"p95", m.gsd->p95}, {"max", m.gsd->max},
+                          {"target", opt(m.gsd->target)}, {"worse_than_target_percent", opt(m.gsd->worse_than_target)}};
+  else
+    c["gsd_mm_per_px"] = nullptr;
+  return c;
+}
+
 json viewpoint_steps_json(const ViewpointResult& vr) {
   json steps = json::array();
   for (const ViewpointStep& st : vr.steps)
@@ -118,6 +143,7 @@ json plan_report(const ScenePlan& s, std::size_t points, const PlanSource& sourc
                           {"planning", pt.total_ms},
                           {"path_total", source.read_ms + plan.path_total_ms},
                           {"trajectory", plan.trajectory ? json(plan.trajectory->time_ms) : json(nullptr)},
+                          {"photos", plan.photos ? json(plan.photos->time_ms) : json(nullptr)},
                           {"planning_steps",
                            {{"sequence", pt.sequence_ms}, {"path_search", pt.path_search_ms},
                             {"local", pt.local_ms}, {"refinement", pt.refinement_ms}}},
@@ -126,6 +152,7 @@ json plan_report(const ScenePlan& s, std::size_t points, const PlanSource& sourc
   if (plan.trajectory) report["trajectory"] = trajectory_report(*plan.trajectory, s.local_config);
   report["violations"] = plan.trajectory ? plan.trajectory->violations : std::vector<std::string>{};
   report["metrics"] = metrics_json(s.metrics.value_or(eval::Metrics{}));
+  report["capture"] = capture_json(plan, s.capture);
   report["cloud"] = {{"offset_m", vec(offset)}};
   return report;
 }
@@ -146,6 +173,11 @@ PlanFolderResult write_plan_folder(const std::filesystem::path& out_dir, const S
     for (auto& smp : samples) smp.pose = frame.to_input(smp.pose);
     write_trajectory_csv(dir.path("trajectory.csv").string(), samples);
     write_trajectory_pieces_json(dir.path("trajectory_pieces.json"), plan.trajectory->trajectory);
+  }
+  if (plan.photos) {
+    std::vector<PhotoRow> rows;
+    for (const Photo& p : plan.photos->photos) rows.push_back({p.t_s, frame.to_input(p.pose), p.viewpoint});
+    write_photos_csv(dir.path("photos.csv").string(), rows);
   }
   const Skeleton& sk = plan.decomposition.skeleton;
   std::vector<int> vertex_branch(sk.vertices.size(), 0);

@@ -25,6 +25,9 @@ Plan run_pipeline(const SurfaceCloud& cloud, const PlannerConfig& config, const 
     plan.trajectory = optimise_trajectory(plan.planning.path, plan.viewpoints.map.inflated, cloud.points,
                                           TrajectoryStageConfig(config));  // VI, end
     done(PipelineStage::kTrajectory);
+    const OccupancyBits surface(cloud.points, *config.scene.map_resolution_m);
+    plan.photos = schedule_photos(timed_flight(*plan.trajectory, plan.planning.path), surface, CaptureStageConfig(config));
+    done(PipelineStage::kPhotos);
   }
   return plan;
 }

@@ -42,6 +42,13 @@ std::vector<TimedPose> trajectory_poses(const Plan& plan) {
   return out;
 }
 
+std::vector<TimedPose> photo_poses(const Plan& plan) {
+  std::vector<TimedPose> out;
+  if (plan.photos)
+    for (const Photo& p : plan.photos->photos) out.push_back({p.t_s, p.pose});
+  return out;
+}
+
 std::vector<Pose> viewpoint_poses(const Plan& plan) {
   std::vector<Pose> out;
   for (const auto& v : plan.viewpoints.viewpoints) out.push_back(v.pose);
@@ -75,6 +82,7 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
     const std::vector<Vec3>& pts = options.eval_cloud ? eval_points : cloud.points;
     s.eval_points = pts.size();
     s.metrics = eval::evaluate(pts, trajectory_poses(s.plan), viewpoint_poses(s.plan), EvalStageConfig(s.local_config));
+    if (s.plan.photos) s.capture = eval::capture_metrics(pts, photo_poses(s.plan), EvalStageConfig(s.local_config));
     s.eval_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   return s;
@@ -91,6 +99,17 @@ eval::Metrics evaluate_scene(const SurfaceCloud& cloud, const std::vector<TimedP
   std::vector<Pose> vps;
   for (const Pose& p : viewpoints) vps.push_back(frame.to_local(p));
   return eval::evaluate(cloud.points, traj, vps, EvalStageConfig(local));
+}
+
+eval::CaptureMetrics evaluate_photos(const SurfaceCloud& cloud, const std::vector<TimedPose>& photos,
+                                     const PlannerConfig& config) {
+  const LocalFrame frame{cloud.offset_m};
+  PlannerConfig local = frame.to_local(config);
+  resolve_capture(local);
+  fit_eval_to_scene(local.eval, bounds_of(cloud.points));
+  std::vector<TimedPose> shots(photos);
+  for (auto& t : shots) t.pose = frame.to_local(t.pose);
+  return eval::capture_metrics(cloud.points, shots, EvalStageConfig(local));
 }
 
 }  // namespace fcplan

@@ -1,4 +1,4 @@
-// The planner never plans a pitch outside the gimbal's range: viewpoints and trajectory of a
+// The planner never plans a pitch outside the gimbal's range: viewpoints, trajectory and photos of a
 // scene whose undersides the default range (up to +70 deg) looks up at.
 #include <gtest/gtest.h>
 
@@ -28,6 +28,7 @@ PitchRange planned_pitches(const PlannerConfig& config, const scenes::SyntheticS
   PitchRange r;
   for (const auto& v : s.plan.viewpoints.viewpoints) r.add(v.pose.pitch_rad);
   for (const auto& t : s.plan.trajectory->samples) r.add(t.pitch_rad);
+  for (const auto& p : s.plan.photos->photos) r.add(p.pose.pitch_rad);
   return r;
 }
 

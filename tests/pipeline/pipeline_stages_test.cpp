@@ -42,13 +42,18 @@ TEST(PipelineStages, EachStageIsReportedOnceInOrderWithItsResult) {
         case PipelineStage::kTrajectory:
           ASSERT_TRUE(p.trajectory.has_value());
           EXPECT_GT(p.trajectory->execution_time_s, 0.0);
+          EXPECT_FALSE(p.photos.has_value());
+          break;
+        case PipelineStage::kPhotos:
+          ASSERT_TRUE(p.photos.has_value());
+          EXPECT_EQ(p.photos->at_viewpoints, static_cast<int>(p.viewpoints.viewpoints.size()));
           break;
       }
     };
     const Plan plan = run_pipeline(cloud, config, options);
     std::vector<PipelineStage> expected{PipelineStage::kDecomposition, PipelineStage::kViewpoints,
                                         PipelineStage::kPlanning};
-    if (trajectory) expected.push_back(PipelineStage::kTrajectory);
+    if (trajectory) expected.insert(expected.end(), {PipelineStage::kTrajectory, PipelineStage::kPhotos});
     EXPECT_EQ(seen, expected) << "trajectory " << trajectory;
     EXPECT_EQ(plan.trajectory.has_value(), trajectory);
   }

@@ -28,6 +28,7 @@ class CoverageModel {
   CoverageModel(const std::vector<Vec3>& cloud, const CameraConfig& camera, double voxel_m);
 
   std::size_t size() const { return cloud_.size(); }
+  const std::vector<Vec3>& points() const { return cloud_; }
   const Camera& camera() const { return camera_; }
   const OccupancyBits& occupancy() const { return occupancy_; }
 

@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 
+#include "fcplan/capture/photos.hpp"
 #include "fcplan/core/config.hpp"
 #include "fcplan/core/types.hpp"
 #include "fcplan/planning/planner.hpp"
@@ -19,7 +20,7 @@ namespace fcplan {
 struct Plan;
 
 // The stages of run_pipeline, in order.
-enum class PipelineStage { kDecomposition, kViewpoints, kPlanning, kTrajectory };
+enum class PipelineStage { kDecomposition, kViewpoints, kPlanning, kTrajectory, kPhotos };
 
 struct PipelineOptions {
   bool trajectory = true;  // optimise the trajectory after the coverage path
@@ -33,6 +34,7 @@ struct Plan {
   ViewpointResult viewpoints;             // paper V; in flight order once planned
   PlanningResult planning;                // paper VI; path viewpoint indices refer to viewpoints
   std::optional<TrajectoryResult> trajectory;  // unless PipelineOptions::trajectory is false
+  std::optional<PhotoSchedule> photos;         // along the trajectory (photos.csv)
   double path_total_ms = 0.0;  // decomposition + map + viewpoints + planning (the paper's count)
 
   const CoveragePath& path() const { return planning.path; }

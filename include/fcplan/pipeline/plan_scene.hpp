@@ -18,6 +18,7 @@
 #include "fcplan/core/config.hpp"
 #include "fcplan/core/types.hpp"
 #include "fcplan/eval/evaluate.hpp"
+#include "fcplan/eval/photo_views.hpp"
 #include "fcplan/pipeline/frame.hpp"
 #include "fcplan/pipeline/pipeline.hpp"
 #include "fcplan/pipeline/scene_defaults.hpp"
@@ -46,6 +47,7 @@ struct ScenePlan {
   std::vector<std::string> camera_overrides;  // values set explicitly that differ from camera.model's
   Plan plan;                          // local frame
   std::optional<eval::Metrics> metrics;  // unless SceneOptions::evaluate is false
+  std::optional<eval::CaptureMetrics> capture;  // the photos' figures, when evaluated and there are photos
   std::size_t eval_points = 0;        // points of the evaluation cloud
   double eval_ms = 0.0;
 };
@@ -58,9 +60,13 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
 // config's unset evaluation values derived from the cloud (eval.voxel_m).
 eval::Metrics evaluate_scene(const SurfaceCloud& cloud, const std::vector<TimedPose>& trajectory,
                              const std::vector<Pose>& viewpoints, const PlannerConfig& config);
+// The capture figures of photos (input frame) on the cloud, likewise.
+eval::CaptureMetrics evaluate_photos(const SurfaceCloud& cloud, const std::vector<TimedPose>& photos,
+                                     const PlannerConfig& config);
 
-// The plan's trajectory samples and viewpoints as the metric takes them (local frame).
+// The plan's trajectory samples, viewpoints and photos as the metric takes them (local frame).
 std::vector<TimedPose> trajectory_poses(const Plan& plan);
+std::vector<TimedPose> photo_poses(const Plan& plan);
 std::vector<Pose> viewpoint_poses(const Plan& plan);
 
 }  // namespace fcplan

@@ -1,0 +1,68 @@
+// The photo schedule: when the camera fires along the flight (photos.csv). A photo at every
+// viewpoint, as the drone passes it; between viewpoints, photos spaced so that the footprints of
+// consecutive photos on the surface overlap by at least capture.front_overlap (or one every
+// capture.interval_s), never two closer than capture.advanced.min_photo_interval_s.
+//
+// A photo's footprint is sampled by rays through a grid over its image, cast into the cloud's
+// occupied voxels (at the map's resolution) up to the camera's range: where they first meet the surface. The overlap of
+// two photos is the smaller of the shares of each one's footprint samples that lie in the other's
+// frustum and range, less half a ray spacing (so the sampled share never overstates the area's).
+// Values in, a schedule out; no I/O. Parallel over the candidate instants (oneTBB), deterministic.
+#pragma once
+
+#include <vector>
+
+#include "fcplan/core/camera.hpp"
+#include "fcplan/core/config.hpp"
+#include "fcplan/core/types.hpp"
+#include "fcplan/geometry/occupancy_bits.hpp"
+#include "fcplan/planning/coverage_path.hpp"
+#include "fcplan/trajectory/optimise.hpp"
+
+namespace fcplan {
+
+struct Photo {
+  double t_s = 0.0;
+  Pose pose;
+  int viewpoint = -1;  // the viewpoint it is taken at, or -1 between viewpoints
+};
+
+// The flight as the schedule sees it: the poses at the candidate instants for photos between
+// viewpoints (increasing t), and the pose at which the flight passes each viewpoint (its first pass).
+struct TimedFlight {
+  std::vector<TimedPose> samples;
+  std::vector<Photo> viewpoints;  // in time order, viewpoint >= 0
+};
+
+// The trajectory's samples (every trajectory.sample_dt_s) and its states at the instants it passes
+// the path's viewpoints.
+TimedFlight timed_flight(const TrajectoryResult& trajectory, const CoveragePath& path);
+
+struct PhotoSchedule {
+  std::vector<Photo> photos;      // in time order
+  int at_viewpoints = 0;
+  int between = 0;
+  int short_overlaps = 0;         // consecutive photos whose overlap is below the goal (the rate cap held)
+  double min_overlap = 1.0;       // the smallest overlap of consecutive photos (overlap spacing only)
+  double time_ms = 0.0;
+};
+
+// Samples of a photo's footprint: the surface points its rays meet (see the top of this file).
+class FootprintSampler {
+ public:
+  FootprintSampler(const OccupancyBits& occupied, const Camera& camera, int rays_across);
+  std::vector<Vec3> footprint(const Pose& pose) const;
+  // The overlap of two photos from their footprints (1 when neither sees any surface, 0 when only
+  // one does).
+  double overlap(const Pose& a, const std::vector<Vec3>& fa, const Pose& b, const std::vector<Vec3>& fb) const;
+
+ private:
+  const OccupancyBits& occupied_;
+  Camera camera_;
+  int nx_, ny_;
+};
+
+// Throws ConfigError for a bad config.
+PhotoSchedule schedule_photos(const TimedFlight& flight, const OccupancyBits& occupied, const CaptureStageConfig& config);
+
+}  // namespace fcplan

@@ -1,0 +1,96 @@
+// photos.csv end to end: `fcplan plan` writes it beside trajectory.csv, in the input cloud's frame,
+// in time order, with one photo at each viewpoint, and reads back as written.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "fcplan/io/plan_files.hpp"
+#include "fcplan/scenes/synthetic.hpp"
+#include "test_support.hpp"
+
+namespace fcplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  std::string output;  // stdout and stderr
+  int exit_code = -1;
+};
+
+CliRun run(const std::string& args) {
+  CliRun r;
+  FILE* p = popen((test::cli() + " -q " + args + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// A cylinder moved far from the origin (the plan is made in a local frame and written in this one),
+// planned into dir/plan.
+fs::path plan_cylinder(const fs::path& dir) {
+  std::ofstream out(dir / "c.xyz");
+  out.precision(12);
+  for (const Vec3& p : scenes::cylinder().points) out << p.x() + 1000.0 << ' ' << p.y() - 500.0 << ' ' << p.z() << '\n';
+  out.close();
+  const CliRun r = run("plan " + (dir / "c.xyz").string() + " --out " + (dir / "plan").string() +
+                       " --set trajectory.max_iterations=30 --no-view");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return dir / "plan";
+}
+
+TEST(PhotosCsv, EveryPlanFolderHasThePhotosInTimeOrderWithOneAtEachViewpoint) {
+  const fs::path plan = plan_cylinder(test::temp_dir("photos-csv"));
+  ASSERT_TRUE(fs::exists(plan / "photos.csv"));
+  const auto photos = io::read_photos_csv((plan / "photos.csv").string());
+  const auto viewpoints = io::read_viewpoints_csv((plan / "viewpoints.csv").string());
+  const auto trajectory = io::read_any_trajectory((plan / "trajectory.csv").string());
+  ASSERT_FALSE(photos.empty());
+  ASSERT_FALSE(trajectory.empty());
+  std::vector<int> at(viewpoints.size(), 0);
+  for (std::size_t k = 0; k < photos.size(); ++k) {
+    const io::PhotoRow& p = photos[k];
+    if (k > 0) EXPECT_GT(p.t_s, photos[k - 1].t_s) << k;
+    EXPECT_GE(p.t_s, trajectory.front().t_s - 1e-6);
+    EXPECT_LE(p.t_s, trajectory.back().t_s + 1e-6);
+    if (p.viewpoint >= 0) {
+      ASSERT_LT(static_cast<std::size_t>(p.viewpoint), viewpoints.size());
+      ++at[static_cast<std::size_t>(p.viewpoint)];
+      // The photo is taken where the flight passes its viewpoint (the trajectory meets each one).
+      EXPECT_LT((p.pose.position - viewpoints[static_cast<std::size_t>(p.viewpoint)].pose.position).norm(), 0.05) << k;
+    } else {
+      // Between viewpoints, a photo is one of trajectory.csv's samples (input frame, as written there).
+      const auto same = std::find_if(trajectory.begin(), trajectory.end(),
+                                     [&](const TimedPose& t) { return std::abs(t.t_s - p.t_s) < 1e-6; });
+      ASSERT_NE(same, trajectory.end()) << k;
+      EXPECT_LT((same->pose.position - p.pose.position).norm(), 1e-3) << k;
+    }
+  }
+  for (std::size_t v = 0; v < at.size(); ++v) EXPECT_EQ(at[v], 1) << "viewpoint " << v;
+  const nlohmann::json capture = read_json(plan / "report.json")["capture"];
+  EXPECT_EQ(capture["photos"].get<std::size_t>(), photos.size());
+  EXPECT_EQ(capture["at_viewpoints"].get<std::size_t>(), viewpoints.size());
+  EXPECT_LE(capture["max_photos_in_1_s"].get<double>(), 2.0);
+  EXPECT_GT(capture["seen_from_at_least_percent"]["3"].get<double>(), 50.0);
+}
+
+}  // namespace
+}  // namespace fcplan

@@ -1,0 +1,77 @@
+// The photo schedule (capture/photos.hpp) on a flat wall flown parallel to it, where the footprint
+// of each photo is known: the front overlap of consecutive photos holds, without photos wasted.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_support.hpp"
+#include "fcplan/capture/photos.hpp"
+#include "fcplan/core/angles.hpp"
+
+namespace fcplan {
+namespace {
+
+constexpr double kWallDistance = 5.0;
+
+// A wall x = 0 (|y| <= 30, 0 <= z <= 10, 0.1 m spacing), flown at x = -5, z = 5 from y = -20 to
+// y = 20 at 1 m/s looking at it, sampled every 0.1 s; viewpoints at both ends.
+struct Wall {
+  std::vector<Vec3> points;
+  TimedFlight flight;
+  Wall() {
+    for (double y = -30; y <= 30.001; y += 0.1)
+      for (double z = 0; z <= 10.001; z += 0.1) points.emplace_back(0.0, y, z);
+    for (int k = 0; k <= 400; ++k) {
+      const double t = 0.1 * k;
+      flight.samples.push_back({t, {Vec3(-kWallDistance, -20.0 + t, 5.0), 0.0, 0.0}});
+    }
+    flight.viewpoints.push_back({0.0, flight.samples.front().pose, 0});
+    flight.viewpoints.push_back({40.0, flight.samples.back().pose, 1});
+  }
+};
+
+CaptureStageConfig capture_config(double front_overlap) {
+  PlannerConfig c = test::paper_config();
+  c.capture.front_overlap = front_overlap;
+  return CaptureStageConfig(c);
+}
+
+TEST(PhotoSchedule, ConsecutivePhotosOfAWallFlownParallelOverlapAsAsked) {
+  const Wall wall;
+  const OccupancyBits occupied(wall.points, 0.2);
+  // The footprint's width along the wall: 2 D tan(hfov / 2) = 7.67 m for 75 deg.
+  const double width = 2.0 * kWallDistance * std::tan(deg2rad(75.0) / 2.0);
+  for (const double goal : {0.6, 0.7, 0.8}) {
+    const PhotoSchedule s = schedule_photos(wall.flight, occupied, capture_config(goal));
+    ASSERT_GE(s.photos.size(), 3u);
+    EXPECT_EQ(s.at_viewpoints, 2);
+    EXPECT_EQ(s.photos.front().viewpoint, 0);
+    EXPECT_EQ(s.photos.back().viewpoint, 1);
+    EXPECT_EQ(s.short_overlaps, 0);
+    for (std::size_t k = 1; k < s.photos.size(); ++k) {
+      EXPECT_GT(s.photos[k].t_s, s.photos[k - 1].t_s);
+      const double step = s.photos[k].pose.position.y() - s.photos[k - 1].pose.position.y();
+      const double overlap = 1.0 - step / width;  // of two equal footprints shifted by `step`
+      EXPECT_GE(overlap, goal) << "goal " << goal << ", photo " << k;
+      // Not wasteful: no closer than 0.15 of a footprint beyond the goal, except before the last
+      // viewpoint's photo, which comes where the flight ends.
+      if (k + 1 < s.photos.size()) EXPECT_LE(overlap, goal + 0.15) << "goal " << goal << ", photo " << k;
+    }
+  }
+}
+
+TEST(PhotoSchedule, AnIntervalTakesAPhotoEveryIntervalBesidesTheViewpoints) {
+  const Wall wall;
+  const OccupancyBits occupied(wall.points, 0.2);
+  PlannerConfig c = test::paper_config();
+  c.capture.interval_s = 2.0;
+  const PhotoSchedule s = schedule_photos(wall.flight, occupied, CaptureStageConfig(c));
+  EXPECT_EQ(s.at_viewpoints, 2);
+  // 40 s of flight: photos at 2, 4, ..., 38 between the viewpoints' at 0 and 40.
+  EXPECT_EQ(s.between, 19);
+  for (const Photo& p : s.photos)
+    if (p.viewpoint < 0) EXPECT_NEAR(std::remainder(p.t_s, 2.0), 0.0, 1e-6) << p.t_s;
+}
+
+}  // namespace
+}  // namespace fcplan
