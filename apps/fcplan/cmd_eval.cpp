@@ -1,7 +1,8 @@
 // `fcplan eval`: the coverage metric of ../shared/BENCHMARK.md on a trajectory and/or a set of
 // viewpoints: trajectory and viewpoint coverage, path length, execution time, minimum clearance and
 // unsafe check points. Reads the project's trajectory.csv / viewpoints.csv and the original
-// FC-Planner's trajectory text files.
+// FC-Planner's trajectory text files. With --photos, the capture figures of a photos.csv (the
+// report.json "capture" figures: views per point, triangulation angle, incidence, GSD).
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
@@ -23,8 +24,9 @@ namespace {
 
 struct EvalFlags {
   ConfigFlags config;
-  std::string cloud_path, trajectory_path, viewpoints_path;
+  std::string cloud_path, trajectory_path, viewpoints_path, photos_path;
   std::optional<double> every_s;
+  std::optional<int> views;
   bool json = false;
 };
 
@@ -44,6 +46,44 @@ nlohmann::json to_json(const eval::Metrics& m) {
           {"clearance_checks", m.clearance_checks},
           {"skipped_poses", m.skipped_poses},
           {"time_ms", m.time_ms}};
+}
+
+nlohmann::json to_json(const eval::CaptureMetrics& m) {
+  nlohmann::json gsd = nullptr;
+  if (m.gsd)
+    gsd = {{"median", m.gsd->median}, {"p95", m.gsd->p95}, {"max", m.gsd->max}, {"target", or_null(m.gsd->target)},
+           {"worse_than_target_percent", or_null(m.gsd->worse_than_target)}};
+  return {{"photos", m.photos},
+          {"max_photos_in_1_s", m.max_photos_per_s},
+          {"seen_from_at_least_percent", {{"1", m.seen_1}, {"2", m.seen_2}, {"3", m.seen_3}}},
+          {"min_views", m.min_views},
+          {"min_triangulation_deg", m.min_triangulation_deg},
+          {"covered_percent", m.covered},
+          {"median_spread_deg", or_null(m.median_spread_deg)},
+          {"median_incidence_deg", or_null(m.median_incidence_deg)},
+          {"incidence_over_60_percent", or_null(m.incidence_over_60)},
+          {"gsd_mm_per_px", gsd},
+          {"time_ms", m.time_ms}};
+}
+
+void print_human(const eval::CaptureMetrics& m) {
+  std::printf("%-22s%zu (at most %.0f in any 1 s)\n", "photos", m.photos, m.max_photos_per_s);
+  std::printf("%-22s%.2f / %.2f / %.2f %%\n", "seen from >= 1/2/3", m.seen_1, m.seen_2, m.seen_3);
+  if (m.min_views > 1 && m.min_triangulation_deg > 0.0)
+    std::printf("%-22s%.2f %%  (by %d photos, two of them %g deg apart)\n", "covered", m.covered, m.min_views,
+                m.min_triangulation_deg);
+  else
+    std::printf("%-22s%.2f %%  (by %d photo%s)\n", "covered", m.covered, m.min_views, m.min_views > 1 ? "s" : "");
+  if (m.median_spread_deg) std::printf("%-22s%.1f deg\n", "median view spread", *m.median_spread_deg);
+  if (m.median_incidence_deg)
+    std::printf("%-22s%.1f deg (%.2f %% over 60 deg)\n", "median incidence", *m.median_incidence_deg,
+                m.incidence_over_60.value_or(0.0));
+  if (m.gsd) {
+    std::printf("%-22s%.2f median, %.2f p95, %.2f max mm/px", "best GSD", m.gsd->median, m.gsd->p95, m.gsd->max);
+    if (m.gsd->worse_than_target)
+      std::printf(" (%.2f %% worse than %.2f)", *m.gsd->worse_than_target, *m.gsd->target);
+    std::printf("\n");
+  }
 }
 
 void print_human(const eval::Metrics& m, double every_s, double drone_radius_m) {
@@ -73,7 +113,9 @@ int run(const EvalFlags& f) {
   // that the metric uses the camera and radius the plan was made with.
   ConfigFlags flags = f.config;
   if (flags.config_path.empty()) {
-    const std::string beside = !f.trajectory_path.empty() ? f.trajectory_path : f.viewpoints_path;
+    const std::string beside = !f.trajectory_path.empty()  ? f.trajectory_path
+                               : !f.viewpoints_path.empty() ? f.viewpoints_path
+                                                            : f.photos_path;
     const std::filesystem::path plan_config = std::filesystem::path(beside).parent_path() / "config.yaml";
     std::error_code ec;
     if (!beside.empty() && std::filesystem::is_regular_file(plan_config, ec)) {
@@ -82,10 +124,9 @@ int run(const EvalFlags& f) {
     }
   }
   PlannerConfig config = flags.load();
-  if (f.every_s) {
-    config.eval.every_s = *f.every_s;
-    config.validate();
-  }
+  if (f.every_s) config.eval.every_s = *f.every_s;
+  if (f.views) config.capture.min_views = *f.views;
+  config.validate();
   const auto threads = f.config.limit_threads();
   const io::CloudReadResult read = io::read_cloud(f.cloud_path);
   for (const auto& w : read.warnings) spdlog::warn("{}", w);
@@ -99,6 +140,20 @@ int run(const EvalFlags& f) {
     for (const auto& row : io::read_viewpoints_csv(f.viewpoints_path)) viewpoints.push_back(row.pose);
     spdlog::info("viewpoints {}: {}", f.viewpoints_path, viewpoints.size());
   }
+  std::optional<eval::CaptureMetrics> capture;
+  if (!f.photos_path.empty()) {
+    std::vector<TimedPose> photos;
+    for (const auto& row : io::read_photos_csv(f.photos_path)) photos.push_back({row.t_s, row.pose});
+    spdlog::info("photos {}: {}", f.photos_path, photos.size());
+    capture = evaluate_photos(read.cloud, photos, config);
+  }
+  if (trajectory.empty() && viewpoints.empty()) {
+    if (f.json)
+      std::cout << nlohmann::json{{"capture", to_json(*capture)}}.dump(2) << "\n";
+    else
+      print_human(*capture);
+    return 0;
+  }
   // Plan files are in the input cloud's frame, as evaluate_scene takes them.
   const eval::Metrics m = evaluate_scene(read.cloud, trajectory, viewpoints, config);
   spdlog::info("evaluated {} points in {:.1f} ms", m.cloud_points, m.time_ms);
@@ -109,10 +164,14 @@ int run(const EvalFlags& f) {
   if (m.unsafe_samples && *m.unsafe_samples > 0)
     spdlog::warn("{} check points lie closer than the drone radius ({} m)", *m.unsafe_samples,
                  config.scene.drone_radius_m);
-  if (f.json)
-    std::cout << to_json(m).dump(2) << "\n";
-  else
+  if (f.json) {
+    nlohmann::json j = to_json(m);
+    if (capture) j["capture"] = to_json(*capture);
+    std::cout << j.dump(2) << "\n";
+  } else {
     print_human(m, config.eval.every_s, config.scene.drone_radius_m);
+    if (capture) print_human(*capture);
+  }
   return 0;
 }
 
@@ -129,14 +188,19 @@ void register_eval(CLI::App& app) {
                                "trajectory.csv or an FC-Planner trajectory .txt")
                    ->check(CLI::ExistingFile);
   auto* vps = cmd->add_option("--viewpoints", f->viewpoints_path, "viewpoints.csv")->check(CLI::ExistingFile);
+  auto* photos = cmd->add_option("--photos", f->photos_path, "photos.csv: the capture figures of its photos")
+                     ->check(CLI::ExistingFile);
+  cmd->add_option("--views", f->views, "Photos a point needs to count as covered (capture.min_views)")
+      ->check(CLI::Range(1, CaptureConfig::kMaxViews));
   cmd->add_option("--every", f->every_s, "Seconds between the trajectory poses taken for coverage (eval.every_s)")
       ->check(positive_number());
   cmd->add_flag("--json", f->json, "Print one JSON object (null where a figure does not apply)");
-  // At least one of the two inputs (both are allowed: then both coverages are reported).
-  cmd->callback([f, traj, vps] {
+  // At least one of the inputs (several are allowed: then each one's figures are reported).
+  cmd->callback([f, traj, vps, photos] {
     const int rc = guarded([&] {
-      if (traj->count() == 0 && vps->count() == 0)
-        throw InputError("fcplan eval: nothing to evaluate; give --trajectory FILE, --viewpoints FILE or both");
+      if (traj->count() == 0 && vps->count() == 0 && photos->count() == 0)
+        throw InputError(
+            "fcplan eval: nothing to evaluate; give --trajectory FILE, --viewpoints FILE, --photos FILE or several");
       return run(*f);
     });
     if (rc != 0) throw CLI::RuntimeError(rc);

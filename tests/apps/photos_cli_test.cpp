@@ -92,5 +92,32 @@ TEST(PhotosCsv, EveryPlanFolderHasThePhotosInTimeOrderWithOneAtEachViewpoint) {
   EXPECT_GT(capture["seen_from_at_least_percent"]["3"].get<double>(), 50.0);
 }
 
+// `fcplan eval CLOUD --photos` gives the report's capture figures for the plan's photos, and --views
+// asks for more photos per point: the share covered can only fall.
+TEST(PhotosCsv, EvalPhotosGivesTheReportsCaptureFigures) {
+  const fs::path dir = test::temp_dir("photos-eval");
+  const fs::path plan = plan_cylinder(dir);
+  const nlohmann::json report = read_json(plan / "report.json")["capture"];
+  const std::string photos = (plan / "photos.csv").string(), cloud = (dir / "c.xyz").string();
+  const CliRun one = run("eval " + cloud + " --photos " + photos + " --json");
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const auto j = nlohmann::json::parse(one.output.substr(one.output.find('{')))["capture"];
+  EXPECT_EQ(j["photos"], report["photos"]);
+  for (const char* k : {"1", "2", "3"})
+    EXPECT_NEAR(j["seen_from_at_least_percent"][k].get<double>(), report["seen_from_at_least_percent"][k].get<double>(),
+                1e-6)
+        << k;
+  EXPECT_NEAR(j["covered_percent"].get<double>(), report["covered_percent"].get<double>(), 1e-6);
+  const CliRun three = run("eval " + cloud + " --photos " + photos + " --views 3 --json");
+  ASSERT_EQ(three.exit_code, 0) << three.output;
+  const auto k3 = nlohmann::json::parse(three.output.substr(three.output.find('{')))["capture"];
+  EXPECT_EQ(k3["min_views"].get<int>(), 3);
+  EXPECT_LE(k3["covered_percent"].get<double>(), k3["seen_from_at_least_percent"]["3"].get<double>() + 1e-9);
+  EXPECT_LE(k3["covered_percent"].get<double>(), j["covered_percent"].get<double>() + 1e-9);
+  // Nothing to evaluate, and a bad K, are told.
+  EXPECT_EQ(run("eval " + cloud).exit_code, 2);
+  EXPECT_NE(run("eval " + cloud + " --photos " + photos + " --views 0").exit_code, 0);
+}
+
 }  // namespace
 }  // namespace fcplan
