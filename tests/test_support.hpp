@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -70,5 +73,22 @@ inline std::filesystem::path temp_dir(const std::string& name) {
 // The built command line.
 inline std::string cli() { return FCPLAN_CLI; }
 inline std::filesystem::path source_dir() { return FCPLAN_SOURCE_DIR; }
+
+// A run of the command line (with -q): what it printed (stdout and stderr) and its exit code.
+struct CliRun {
+  std::string output;
+  int exit_code = -1;
+};
+inline CliRun run_cli(const std::string& args) {
+  CliRun r;
+  FILE* p = popen((cli() + " -q " + args + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
 
 }  // namespace fcplan::test

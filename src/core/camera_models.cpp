@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <vector>
+
+#include "fcplan/core/edit_distance.hpp"
 
 namespace fcplan {
 namespace {
@@ -21,18 +22,6 @@ constexpr std::array<CameraModel, 6> kModels = {{
     {"h20_wide", "DJI Zenmuse H20, wide camera (1/2.3\" CMOS, 12 MP, 4.5 mm)", 6.36, 4.77, 4.5, 4056, 3040, -90.0, 30.0},
     {"x10_wide", "Skydio X10, wide camera (1/1.28\" CMOS, 50 MP)", 10.0, 7.5, 6.93, 8192, 6144, -90.0, 90.0},
 }};
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0u : 1u)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
 
 }  // namespace
 

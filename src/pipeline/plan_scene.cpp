@@ -88,28 +88,38 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
   return s;
 }
 
-eval::Metrics evaluate_scene(const SurfaceCloud& cloud, const std::vector<TimedPose>& trajectory,
-                             const std::vector<Pose>& viewpoints, const PlannerConfig& config) {
-  const LocalFrame frame{cloud.offset_m};
+namespace {
+
+// The config of a metric run on `cloud`: in its local frame, the camera resolved, the unset
+// evaluation values derived from the cloud.
+PlannerConfig local_eval_config(const SurfaceCloud& cloud, const LocalFrame& frame, const PlannerConfig& config) {
   PlannerConfig local = frame.to_local(config);
   resolve_capture(local);
   fit_eval_to_scene(local.eval, bounds_of(cloud.points));
-  std::vector<TimedPose> traj(trajectory);
-  for (auto& t : traj) t.pose = frame.to_local(t.pose);
+  return local;
+}
+
+std::vector<TimedPose> to_local(const LocalFrame& frame, std::vector<TimedPose> poses) {
+  for (auto& t : poses) t.pose = frame.to_local(t.pose);
+  return poses;
+}
+
+}  // namespace
+
+eval::Metrics evaluate_scene(const SurfaceCloud& cloud, const std::vector<TimedPose>& trajectory,
+                             const std::vector<Pose>& viewpoints, const PlannerConfig& config) {
+  const LocalFrame frame{cloud.offset_m};
+  const PlannerConfig local = local_eval_config(cloud, frame, config);
   std::vector<Pose> vps;
   for (const Pose& p : viewpoints) vps.push_back(frame.to_local(p));
-  return eval::evaluate(cloud.points, traj, vps, EvalStageConfig(local));
+  return eval::evaluate(cloud.points, to_local(frame, trajectory), vps, EvalStageConfig(local));
 }
 
 eval::CaptureMetrics evaluate_photos(const SurfaceCloud& cloud, const std::vector<TimedPose>& photos,
                                      const PlannerConfig& config) {
   const LocalFrame frame{cloud.offset_m};
-  PlannerConfig local = frame.to_local(config);
-  resolve_capture(local);
-  fit_eval_to_scene(local.eval, bounds_of(cloud.points));
-  std::vector<TimedPose> shots(photos);
-  for (auto& t : shots) t.pose = frame.to_local(t.pose);
-  return eval::capture_metrics(cloud.points, shots, EvalStageConfig(local));
+  const PlannerConfig local = local_eval_config(cloud, frame, config);
+  return eval::capture_metrics(cloud.points, to_local(frame, photos), EvalStageConfig(local));
 }
 
 }  // namespace fcplan

@@ -2,12 +2,8 @@
 // in time order, with one photo at each viewpoint, and reads back as written.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -22,22 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  std::string output;  // stdout and stderr
-  int exit_code = -1;
-};
-
-CliRun run(const std::string& args) {
-  CliRun r;
-  FILE* p = popen((test::cli() + " -q " + args + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CliRun;
+CliRun run(const std::string& args) { return test::run_cli(args); }
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
@@ -68,7 +50,9 @@ TEST(PhotosCsv, EveryPlanFolderHasThePhotosInTimeOrderWithOneAtEachViewpoint) {
   std::vector<int> at(viewpoints.size(), 0);
   for (std::size_t k = 0; k < photos.size(); ++k) {
     const io::PhotoRow& p = photos[k];
-    if (k > 0) EXPECT_GT(p.t_s, photos[k - 1].t_s) << k;
+    if (k > 0) {
+      EXPECT_GT(p.t_s, photos[k - 1].t_s) << k;
+    }
     EXPECT_GE(p.t_s, trajectory.front().t_s - 1e-6);
     EXPECT_LE(p.t_s, trajectory.back().t_s + 1e-6);
     if (p.viewpoint >= 0) {

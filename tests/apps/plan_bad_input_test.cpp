@@ -22,22 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  std::string output;  // stdout and stderr
-  int exit_code = -1;
-};
-
-CliRun run(const std::string& args) {
-  CliRun r;
-  FILE* p = popen((test::cli() + " -q " + args + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CliRun;
+CliRun run(const std::string& args) { return test::run_cli(args); }
 
 void write_xyz(const fs::path& path, const std::vector<Vec3>& points) {
   std::ofstream out(path);

@@ -55,7 +55,9 @@ TEST(PhotoSchedule, ConsecutivePhotosOfAWallFlownParallelOverlapAsAsked) {
       EXPECT_GE(overlap, goal) << "goal " << goal << ", photo " << k;
       // Not wasteful: no closer than 0.15 of a footprint beyond the goal, except before the last
       // viewpoint's photo, which comes where the flight ends.
-      if (k + 1 < s.photos.size()) EXPECT_LE(overlap, goal + 0.15) << "goal " << goal << ", photo " << k;
+      if (k + 1 < s.photos.size()) {
+        EXPECT_LE(overlap, goal + 0.15) << "goal " << goal << ", photo " << k;
+      }
     }
   }
 }
@@ -70,7 +72,9 @@ TEST(PhotoSchedule, AnIntervalTakesAPhotoEveryIntervalBesidesTheViewpoints) {
   // 40 s of flight: photos at 2, 4, ..., 38 between the viewpoints' at 0 and 40.
   EXPECT_EQ(s.between, 19);
   for (const Photo& p : s.photos)
-    if (p.viewpoint < 0) EXPECT_NEAR(std::remainder(p.t_s, 2.0), 0.0, 1e-6) << p.t_s;
+    if (p.viewpoint < 0) {
+      EXPECT_NEAR(std::remainder(p.t_s, 2.0), 0.0, 1e-6) << p.t_s;
+    }
 }
 
 }  // namespace
