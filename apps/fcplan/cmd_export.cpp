@@ -34,7 +34,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ExportFlags {
-  std::string dir, origin, utm, offset, home, gimbal_range, autopilot = "px4", out, follow, cloud;
+  std::string dir, origin, utm, offset, home, gimbal_range, autopilot = "px4", out, follow, cloud, photos = "all";
   std::vector<std::string> formats;
   double heading_deg = 90.0, takeoff_height_m = 2.5, hold_s = 1.0, follow_tolerance_m = 0.2, photo_radius_m = 1.0;
   std::optional<double> speed_mps;  // not given: the plan's limits.v_max_mps
@@ -134,8 +134,8 @@ io::MissionOptions mission_options(const ExportFlags& f, const io::PlanFolder& p
     o.gimbal_pitch_max_deg = g[1];
   } else {
     const CameraConfig camera;
-    o.gimbal_pitch_min_deg = plan.camera_pitch_min_deg.value_or(camera.pitch_min_deg);
-    o.gimbal_pitch_max_deg = plan.camera_pitch_max_deg.value_or(camera.pitch_max_deg);
+    o.gimbal_pitch_min_deg = plan.camera_pitch_min_deg.value_or(camera.pitch_min());
+    o.gimbal_pitch_max_deg = plan.camera_pitch_max_deg.value_or(camera.pitch_max());
     if (!plan.camera_pitch_min_deg || !plan.camera_pitch_max_deg)
       spdlog::info("gimbal: report.json names no camera pitch range; taking {}..{} deg (set --gimbal-pitch-range)",
                    o.gimbal_pitch_min_deg, o.gimbal_pitch_max_deg);
@@ -307,7 +307,7 @@ io::Mission build(const ExportFlags& f, const io::PlanFolder& plan, const io::Ge
                   const io::MissionOptions& options) {
   if (flight_mode(f, plan) == io::FlightMode::path) return io::build_mission(plan, georef, options);
   std::string photos_from;
-  const std::vector<mission::Photo> photos = io::follow_photos(plan, photos_from);
+  const std::vector<mission::Photo> photos = io::follow_photos(plan, photos_from, f.photos == "viewpoints");
   const std::unique_ptr<Clearance> clearance = plan_clearance(f.dir, f.cloud, plan);
   mission::FollowConfig config;
   config.tolerance_m = f.follow_tolerance_m;
@@ -417,6 +417,11 @@ void register_export(CLI::App& app) {
   cmd->add_option("--follow", f->follow, "trajectory: fly the optimised trajectory without stopping (the default when the plan has "
                   "trajectory_pieces.json); path: stop and go at each viewpoint");
   cmd->add_option("--follow-tolerance", f->follow_tolerance_m, "Follow mode: the waypoints' legs stay this close to the trajectory, m")->capture_default_str();
+  cmd->add_option("--photos", f->photos,
+                  "Follow mode: all (every photo of photos.csv, the overlap photogrammetry needs) or viewpoints "
+                  "(one at each viewpoint: far fewer mission items)")
+      ->check(CLI::IsMember({"all", "viewpoints"}))
+      ->capture_default_str();
   cmd->add_option("--photo-radius", f->photo_radius_m, "Follow mode: acceptance radius at a photo, m (the photo is taken at most this far ahead of its point)")->capture_default_str();
   cmd->add_option("--cloud", f->cloud, "Follow mode: the plan's cloud, for the legs' clearance (default: report.json's input.cloud)");
   cmd->add_option("--autopilot", f->autopilot, "QGC plan flavour: px4 or ardupilot")->capture_default_str();

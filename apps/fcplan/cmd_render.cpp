@@ -44,8 +44,8 @@ struct RenderFlags {
 // else the configuration's (-c, --set).
 render::CameraSpec camera_of(const json& report, const CameraConfig& config) {
   render::CameraSpec spec;
-  spec.hfov_deg = config.hfov_deg;
-  spec.vfov_deg = config.vfov_deg;
+  spec.hfov_deg = config.hfov();
+  spec.vfov_deg = config.vfov();
   if (!report.is_object() || !report.contains("parameters") || !report["parameters"].contains("camera")) return spec;
   const json& c = report["parameters"]["camera"];
   const auto number = [&](const char* key) -> std::optional<double> {

@@ -26,6 +26,10 @@ void log_stage(PipelineStage stage, const Plan& p, double read_ms) {
     case PipelineStage::kTrajectory:
       spdlog::info("trajectory: {:.1f} s of flight ({:.1f} ms)", p.trajectory->execution_time_s, p.trajectory->time_ms);
       break;
+    case PipelineStage::kPhotos:
+      spdlog::info("photos: {} ({} at viewpoints, {} between; {:.1f} ms)", p.photos->photos.size(),
+                   p.photos->at_viewpoints, p.photos->between, p.photos->time_ms);
+      break;
   }
 }
 
@@ -46,6 +50,7 @@ int run_and_write(const PlanRequest& rq) {
   options.eval_cloud = rq.eval_cloud;
   options.on_setup = [&](const ScenePlan& s) {
     for (const auto& d : s.derived) spdlog::info("derived {}", d.text());
+    for (const auto& o : s.camera_overrides) spdlog::info("{}", o);
     spdlog::info("{}: {} points, planning", name, rq.cloud.points.size());
   };
   options.on_stage = [&](PipelineStage stage, const Plan& p) { log_stage(stage, p, rq.source.read_ms); };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -12,6 +13,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "fcplan/core/edit_distance.hpp"
 #include "fcplan/core/error.hpp"
 
 namespace fcplan::io {
@@ -22,18 +24,6 @@ std::string trim(const std::string& s) {
   if (b == std::string::npos) return "";
   const auto e = s.find_last_not_of(" \t\r\n");
   return s.substr(b, e - b + 1);
-}
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0u : 1u)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
 }
 
 // Parsing one value from text into a field of each supported type. Returns false if malformed.
@@ -113,6 +103,7 @@ const char* type_name(const int&) { return "a whole number"; }
 const char* type_name(const std::uint64_t&) { return "a non-negative whole number"; }
 const char* type_name(const bool&) { return "true or false"; }
 const char* type_name(const Vec3&) { return "three numbers [x, y, z]"; }
+const char* type_name(const std::string&) { return "a name"; }
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 std::string type_name(const E&) {
   std::string out;
@@ -134,6 +125,21 @@ std::string to_text(double v) {
 std::string to_text(int v) { return std::to_string(v); }
 std::string to_text(std::uint64_t v) { return std::to_string(v); }
 std::string to_text(bool v) { return v ? "true" : "false"; }
+// A YAML double-quoted scalar.
+std::string to_text(const std::string& v) {
+  std::string out = "\"";
+  for (const char c : v) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      out += hex;
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 std::string to_text(E v) {
   return "\"" + std::string(enum_name(v)) + "\"";

@@ -23,17 +23,20 @@ void check_on_trajectory(const PhotoRow& row, std::size_t k, const Trajectory& t
 
 }  // namespace
 
-std::vector<mission::Photo> follow_photos(const PlanFolder& plan, std::string& source) {
+std::vector<mission::Photo> follow_photos(const PlanFolder& plan, std::string& source, bool viewpoints_only) {
   if (!plan.trajectory)
     throw InputError("the plan folder has no trajectory_pieces.json: following the trajectory needs it; re-plan with "
                      "`fcplan plan`, or export the stop-and-go mission with --follow path");
   std::vector<mission::Photo> out;
-  if (plan.photos) {
+  if (plan.photos && !viewpoints_only) {
     source = "photos.csv";
     for (std::size_t k = 0; k < plan.photos->size(); ++k) {
       const PhotoRow& r = (*plan.photos)[k];
       check_on_trajectory(r, k, *plan.trajectory);
-      out.push_back({r.t_s, r.pose, r.viewpoint});
+      // photos.csv keeps six decimals: a photo at the trajectory's end may read a microsecond past it.
+      const double end = plan.trajectory->duration_s();
+      const double t = r.t_s > end && r.t_s - end < 1e-5 ? end : r.t_s;
+      out.push_back({t, r.pose, r.viewpoint});
     }
     return out;
   }

@@ -58,7 +58,7 @@ std::optional<CoverageShortfall> coverage_shortfall(double coverage_pct, const V
   internal.push_back("a smaller viewpoints.min_clearance_m (now " + num(vp.min_clearance_m.value_or(0.0)) +
                      " m) or scene.drone_radius_m (now " + num(sc.drone_radius_m) + " m)");
   const std::vector<std::string> gimbal{"a wider gimbal range, camera.pitch_min_deg .. pitch_max_deg (now " +
-                                        num(cam.pitch_min_deg) + " .. " + num(cam.pitch_max_deg) + ")"};
+                                        num(cam.pitch_min()) + " .. " + num(cam.pitch_max()) + ")"};
   const std::vector<std::string> occluded{"a shorter viewpoints.distance_m (now " + num(vp.distance_m.value_or(0.0)) +
                                           " m) for closer looks into the structure"};
   std::array<std::pair<double, const std::vector<std::string>*>, 3> order{

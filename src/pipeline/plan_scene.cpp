@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "fcplan/core/camera_setup.hpp"
 #include "fcplan/core/error.hpp"
 #include "fcplan/core/units.hpp"
 #include "fcplan/geometry/point_spacing.hpp"
@@ -42,6 +43,13 @@ std::vector<TimedPose> trajectory_poses(const Plan& plan) {
   return out;
 }
 
+std::vector<TimedPose> photo_poses(const Plan& plan) {
+  std::vector<TimedPose> out;
+  if (plan.photos)
+    for (const Photo& p : plan.photos->photos) out.push_back({p.t_s, p.pose});
+  return out;
+}
+
 std::vector<Pose> viewpoint_poses(const Plan& plan) {
   std::vector<Pose> out;
   for (const auto& v : plan.viewpoints.viewpoints) out.push_back(v.pose);
@@ -57,7 +65,10 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
   if (const auto problem = units_problem(s.bounds)) throw InputError(*problem);
   s.spacing_m = median_spacing(cloud.points, 20000);
   s.local_config = s.frame.to_local(config);
-  s.derived = fit_defaults_to_scene(s.local_config, s.bounds, s.spacing_m, s.frame);
+  CameraSetup camera = resolve_capture(s.local_config);
+  s.derived = std::move(camera.derived);
+  s.camera_overrides = std::move(camera.overrides);
+  for (DerivedValue& d : fit_defaults_to_scene(s.local_config, s.bounds, s.spacing_m, s.frame)) s.derived.push_back(std::move(d));
   s.local_config.validate();  // the derived values against the ones the user set
   if (s.local_config.scene.start_m) check_start_near(s);
   // What the run used, in the input frame: `fcplan plan CLOUD -c <plan>/config.yaml` plans the same.
@@ -73,6 +84,7 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
     const std::vector<Vec3>& pts = options.eval_cloud ? eval_points : cloud.points;
     s.eval_points = pts.size();
     s.metrics = eval::evaluate(pts, trajectory_poses(s.plan), viewpoint_poses(s.plan), EvalStageConfig(s.local_config));
+    if (s.plan.photos) s.capture = eval::capture_metrics(pts, photo_poses(s.plan), EvalStageConfig(s.local_config));
     s.eval_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   const ViewpointResult& vr = s.plan.viewpoints;
@@ -82,16 +94,38 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
   return s;
 }
 
+namespace {
+
+// The config of a metric run on `cloud`: in its local frame, the camera resolved, the unset
+// evaluation values derived from the cloud.
+PlannerConfig local_eval_config(const SurfaceCloud& cloud, const LocalFrame& frame, const PlannerConfig& config) {
+  PlannerConfig local = frame.to_local(config);
+  resolve_capture(local);
+  fit_eval_to_scene(local.eval, bounds_of(cloud.points));
+  return local;
+}
+
+std::vector<TimedPose> to_local(const LocalFrame& frame, std::vector<TimedPose> poses) {
+  for (auto& t : poses) t.pose = frame.to_local(t.pose);
+  return poses;
+}
+
+}  // namespace
+
 eval::Metrics evaluate_scene(const SurfaceCloud& cloud, const std::vector<TimedPose>& trajectory,
                              const std::vector<Pose>& viewpoints, const PlannerConfig& config) {
   const LocalFrame frame{cloud.offset_m};
-  PlannerConfig local = frame.to_local(config);
-  fit_eval_to_scene(local.eval, bounds_of(cloud.points));
-  std::vector<TimedPose> traj(trajectory);
-  for (auto& t : traj) t.pose = frame.to_local(t.pose);
+  const PlannerConfig local = local_eval_config(cloud, frame, config);
   std::vector<Pose> vps;
   for (const Pose& p : viewpoints) vps.push_back(frame.to_local(p));
-  return eval::evaluate(cloud.points, traj, vps, EvalStageConfig(local));
+  return eval::evaluate(cloud.points, to_local(frame, trajectory), vps, EvalStageConfig(local));
+}
+
+eval::CaptureMetrics evaluate_photos(const SurfaceCloud& cloud, const std::vector<TimedPose>& photos,
+                                     const PlannerConfig& config) {
+  const LocalFrame frame{cloud.offset_m};
+  const PlannerConfig local = local_eval_config(cloud, frame, config);
+  return eval::capture_metrics(cloud.points, to_local(frame, photos), EvalStageConfig(local));
 }
 
 }  // namespace fcplan

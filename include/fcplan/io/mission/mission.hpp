@@ -137,10 +137,11 @@ struct Mission {
 // viewpoint row that viewpoints.csv does not have, or for bad options.
 Mission build_mission(const PlanFolder& plan, const Georeference& georef, const MissionOptions& options);
 
-// The photos to take along the trajectory: every row of photos.csv when the plan has one, else one
-// at each viewpoint of the path, where the trajectory passes it (mission::viewpoint_pass_times).
-// `source` is set to "photos.csv" or "viewpoints". Needs plan.trajectory.
-std::vector<mission::Photo> follow_photos(const PlanFolder& plan, std::string& source);
+// The photos to take along the trajectory: every row of photos.csv when the plan has one and
+// `viewpoints_only` is false, else one at each viewpoint of the path, where the trajectory passes
+// it (mission::viewpoint_pass_times). `source` is set to "photos.csv" or "viewpoints". Needs
+// plan.trajectory.
+std::vector<mission::Photo> follow_photos(const PlanFolder& plan, std::string& source, bool viewpoints_only = false);
 
 // The mission that flies `path` (mission::follow_trajectory of the plan's trajectory through
 // `photos`). Throws InputError for bad options or a path that does not start at the plan's start.
