@@ -225,11 +225,11 @@ void throw_if_any(std::vector<std::string>& problems) {
 }  // namespace
 
 ViewpointStageConfig::ViewpointStageConfig(const PlannerConfig& c)
-    : camera(c.camera), scene(c.scene), viewpoints(c.viewpoints), eval(c.eval) {}
+    : camera(c.camera), scene(c.scene), viewpoints(c.viewpoints), eval(c.eval), airspace(c.airspace) {}
 PlanningStageConfig::PlanningStageConfig(const PlannerConfig& c)
     : seed(c.seed), scene(c.scene), limits(c.limits), planning(c.planning) {}
 TrajectoryStageConfig::TrajectoryStageConfig(const PlannerConfig& c)
-    : camera(c.camera), scene(c.scene), limits(c.limits), trajectory(c.trajectory) {}
+    : camera(c.camera), scene(c.scene), limits(c.limits), trajectory(c.trajectory), airspace(c.airspace) {}
 EvalStageConfig::EvalStageConfig(const PlannerConfig& c) : camera(c.camera), scene(c.scene), eval(c.eval) {}
 
 void ViewpointStageConfig::validate() const {
@@ -241,6 +241,9 @@ void ViewpointStageConfig::validate() const {
   check_camera_rules(camera, problems);
   check_viewpoint_rules(camera, scene, viewpoints, problems);
   require_scene(scene, problems);
+  airspace.validate(problems);
+  // The airspace's ceiling is counted from home, and the map reaches from the structure to it.
+  if (!airspace.empty()) Checker(problems, "scene").is_set("start_m", scene.start_m);
   Checker v(problems, "viewpoints");
   v.is_set("distance_m", viewpoints.distance_m);
   v.is_set("min_clearance_m", viewpoints.min_clearance_m);
@@ -265,8 +268,10 @@ void TrajectoryStageConfig::validate() const {
   scene.validate(problems);
   limits.validate(problems);
   trajectory.validate(problems);
+  airspace.validate(problems);
   check_camera_rules(camera, problems);
   require_scene(scene, problems);
+  if (airspace.ceiling_m) Checker(problems, "scene").is_set("start_m", scene.start_m);
   throw_if_any(problems);
 }
 
@@ -290,6 +295,7 @@ void PlannerConfig::validate() const {
   planning.validate(problems);
   trajectory.validate(problems);
   eval.validate(problems);
+  airspace.validate(problems);
   check_camera_rules(camera, problems);
   check_viewpoint_rules(camera, scene, viewpoints, problems);
   throw_if_any(problems);

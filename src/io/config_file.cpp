@@ -83,6 +83,53 @@ bool parse_value(const std::string& text, Vec3& out) {
   return true;
 }
 
+// The airspace's lists (core/airspace.hpp), written as JSON / YAML flow sequences.
+bool parse_json(const std::string& text, nlohmann::json& out) {
+  const std::string t = trim(text);
+  if (t.empty() || t == "null" || t == "~") {
+    out = nlohmann::json::array();
+    return true;
+  }
+  out = nlohmann::json::parse(t, nullptr, false);
+  return !out.is_discarded() && out.is_array();
+}
+template <std::size_t N>
+bool parse_numbers(const nlohmann::json& j, std::array<double, N>& out) {
+  if (!j.is_array() || j.size() != N) return false;
+  for (std::size_t k = 0; k < N; ++k) {
+    if (!j[k].is_number()) return false;
+    out[k] = j[k].get<double>();
+  }
+  return true;
+}
+template <std::size_t N>
+bool parse_lists(const nlohmann::json& j, std::vector<std::array<double, N>>& out) {
+  out.assign(j.size(), {});
+  for (std::size_t i = 0; i < j.size(); ++i)
+    if (!parse_numbers(j[i], out[i])) return false;
+  return true;
+}
+template <std::size_t N>
+bool parse_value(const std::string& text, std::vector<std::array<double, N>>& out) {
+  nlohmann::json j;
+  return parse_json(text, j) && parse_lists(j, out);
+}
+bool parse_value(const std::string& text, std::vector<KeepOutPrism>& out) {
+  nlohmann::json j;
+  if (!parse_json(text, j)) return false;
+  out.assign(j.size(), {});
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const nlohmann::json& p = j[i];
+    if (!p.is_object() || !p.contains("polygon") || !p.contains("floor_m") || !p.contains("ceiling_m") || p.size() != 3)
+      return false;
+    if (!p["polygon"].is_array() || !parse_lists(p["polygon"], out[i].polygon)) return false;
+    if (!p["floor_m"].is_number() || !p["ceiling_m"].is_number()) return false;
+    out[i].floor_m = p["floor_m"].get<double>();
+    out[i].ceiling_m = p["ceiling_m"].get<double>();
+  }
+  return true;
+}
+
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 bool parse_value(const std::string& text, E& out) {
   std::string name;
@@ -113,6 +160,13 @@ const char* type_name(const int&) { return "a whole number"; }
 const char* type_name(const std::uint64_t&) { return "a non-negative whole number"; }
 const char* type_name(const bool&) { return "true or false"; }
 const char* type_name(const Vec3&) { return "three numbers [x, y, z]"; }
+const char* type_name(const std::vector<std::array<double, 6>>&) {
+  return "a list of boxes [[xmin, ymin, zmin, xmax, ymax, zmax], ...]";
+}
+const char* type_name(const Ring&) { return "a ring [[x, y], ...] whose last vertex repeats its first"; }
+const char* type_name(const std::vector<KeepOutPrism>&) {
+  return "a list of {polygon: [[x, y], ...], floor_m: Z, ceiling_m: Z}";
+}
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 std::string type_name(const E&) {
   std::string out;
@@ -139,6 +193,16 @@ std::string to_text(E v) {
   return "\"" + std::string(enum_name(v)) + "\"";
 }
 std::string to_text(const Vec3& v);
+nlohmann::json json_value(const KeepOutPrism& p);
+template <class T>
+std::string to_text(const std::vector<T>& v) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const T& e : v) {
+    if constexpr (std::is_same_v<T, KeepOutPrism>) j.push_back(json_value(e));
+    else j.push_back(e);
+  }
+  return j.dump();
+}
 template <class T>
 std::string to_text(const std::optional<T>& v) {
   return v ? to_text(*v) : "null";
@@ -162,6 +226,13 @@ std::string advanced_field(const std::string& name) {
 
 // A field as typed JSON: numbers, booleans, mode names, [x, y, z], null when unset.
 nlohmann::json json_value(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+nlohmann::json json_value(const KeepOutPrism& p) {
+  return {{"polygon", p.polygon}, {"floor_m", p.floor_m}, {"ceiling_m", p.ceiling_m}};
+}
+template <class T>
+nlohmann::json json_value(const std::vector<T>& v) {
+  return nlohmann::json::parse(to_text(v));
+}
 template <class T>
 nlohmann::json json_value(const T& v) {
   if constexpr (std::is_enum_v<T>) return std::string(enum_name(v));
@@ -172,14 +243,30 @@ nlohmann::json json_value(const std::optional<T>& v) {
   return v ? json_value(*v) : nlohmann::json(nullptr);
 }
 
-// Text of a YAML scalar or flow sequence node, for parse_value.
+// A YAML node as JSON (numbers where a scalar reads as one), for the airspace's nested lists.
+nlohmann::json yaml_json(const YAML::Node& node) {
+  if (node.IsNull()) return nullptr;
+  if (node.IsScalar()) {
+    double v = 0.0;
+    if (parse_value(node.Scalar(), v) && std::isfinite(v)) return v;
+    return node.Scalar();
+  }
+  nlohmann::json out = node.IsMap() ? nlohmann::json::object() : nlohmann::json::array();
+  for (const auto& item : node) {
+    if (node.IsMap()) out[item.first.IsScalar() ? item.first.Scalar() : "?"] = yaml_json(item.second);
+    else out.push_back(yaml_json(item));
+  }
+  return out;
+}
+
+// Text of a YAML scalar or flow sequence node, for parse_value (a nested sequence as JSON).
 std::string node_text(const YAML::Node& node) {
   if (node.IsNull()) return "null";
   if (node.IsScalar()) return node.Scalar();
   if (node.IsSequence()) {
     std::string out = "[";
     for (std::size_t i = 0; i < node.size(); ++i) {
-      if (!node[i].IsScalar()) return "?";
+      if (!node[i].IsScalar()) return yaml_json(node).dump();
       out += (i ? "," : "") + node[i].Scalar();
     }
     return out + "]";

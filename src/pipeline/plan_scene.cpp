@@ -26,6 +26,27 @@ void check_start_near(const ScenePlan& s) {
   throw ConfigError({m.str()});
 }
 
+// A start in forbidden space could never take off: refused before any work, naming the limit.
+void check_start_airspace(const ScenePlan& s) {
+  const PlannerConfig& c = s.local_config;
+  if (c.airspace.empty()) return;
+  const Vec3 start = *c.scene.start_m;
+  std::string limit;
+  const double margin = airspace_margin_m(c.airspace, start, start.z(), &limit);
+  if (margin >= c.scene.drone_radius_m) return;
+  const Vec3 in = s.frame.to_input(start);
+  std::ostringstream m;
+  m << std::fixed << std::setprecision(2) << "scene.start_m = [" << in.x() << ", " << in.y() << ", " << in.z() << "] ";
+  if (margin >= 0.0)
+    m << "is " << margin << " m from " << limit << ", closer than scene.drone_radius_m = " << c.scene.drone_radius_m;
+  else if (limit == "airspace.fence_m")
+    m << "lies outside " << limit << " (" << -margin << " m)";
+  else
+    m << "lies inside " << limit << " (" << -margin << " m deep)";
+  m << "; move the start (the take-off point) into the allowed airspace, or change the limit";
+  throw ConfigError({m.str()});
+}
+
 std::vector<Vec3> shifted(const std::vector<Vec3>& pts, const Vec3& offset) {
   std::vector<Vec3> out(pts);
   for (Vec3& p : out) p += offset;
@@ -58,6 +79,7 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
   s.derived = fit_defaults_to_scene(s.local_config, s.bounds, s.spacing_m, s.frame);
   s.local_config.validate();  // the derived values against the ones the user set
   if (s.local_config.scene.start_m) check_start_near(s);
+  check_start_airspace(s);
   // What the run used, in the input frame: `fcplan plan CLOUD -c <plan>/config.yaml` plans the same.
   s.config = s.frame.to_input(s.local_config);
   if (options.on_setup) options.on_setup(s);

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "fcplan/core/airspace.hpp"
 #include "fcplan/core/types.hpp"
 
 namespace fcplan {
@@ -265,6 +266,7 @@ struct ViewpointStageConfig {
   SceneConfig scene;
   ViewpointConfig viewpoints;
   EvalConfig eval;  // the metric's occlusion grid (eval.voxel_m): the stage optimises what it is judged by
+  Airspace airspace;  // no viewpoint breaks it; the map marks it as blocked (needs scene.start_m when set)
 
   ViewpointStageConfig() = default;
   ViewpointStageConfig(const PlannerConfig& config);  // NOLINT: a config converts to its slices
@@ -287,6 +289,7 @@ struct TrajectoryStageConfig {
   SceneConfig scene;
   LimitsConfig limits;
   TrajectoryConfig trajectory;
+  Airspace airspace;    // checked: min_airspace_margin_m, a violation within the drone radius
 
   TrajectoryStageConfig() = default;
   TrajectoryStageConfig(const PlannerConfig& config);  // NOLINT
@@ -314,12 +317,13 @@ struct PlannerConfig {
   PlanningConfig planning;
   TrajectoryConfig trajectory;
   EvalConfig eval;
+  Airspace airspace;  // core/airspace.hpp
 
   // Visits each section as (name, struct).
   template <class V> void visit_sections(V&& v) {
     v("camera", camera); v("scene", scene); v("limits", limits); v("skeleton", skeleton);
     v("viewpoints", viewpoints); v("planning", planning); v("trajectory", trajectory);
-    v("eval", eval);
+    v("eval", eval); v("airspace", airspace);
   }
 
   // Throws ConfigError naming every bad field once ("camera.hfov_deg must be in (0, 180), got -5"),

@@ -22,7 +22,7 @@ struct LocalFrame {
     input.position -= offset_m;
     return input;
   }
-  // The config's positions (scene.start_m, scene.ground_z_m) moved between the frames.
+  // The config's positions (scene.start_m, scene.ground_z_m, the airspace) moved between the frames.
   PlannerConfig to_local(PlannerConfig input) const;
   PlannerConfig to_input(PlannerConfig local) const;
 };
