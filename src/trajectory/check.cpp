@@ -69,6 +69,13 @@ TrajectoryChecks check_trajectory(const Trajectory& trajectory, const KdTree& cl
       out.ground_intrusion_t_s = s.t_s;
       out.ground_allowed_z_m = allowed;
     }
+    if (!config.airspace.empty()) {
+      const double m = airspace_margin_m(config.airspace, s.position, config.scene.start_m.value_or(Vec3::Zero()).z());
+      if (m < out.min_airspace_margin_m) {
+        out.min_airspace_margin_m = m;
+        out.min_airspace_margin_t_s = s.t_s;
+      }
+    }
     if (cloud.empty()) continue;
     if (k > 0) skip_m -= (s.position - states[k - 1].position).norm();
     if (k > 0 && skip_m > 0.0) continue;
@@ -79,6 +86,9 @@ TrajectoryChecks check_trajectory(const Trajectory& trajectory, const KdTree& cl
     }
     skip_m = d - out.min_clearance_m;
   }
+  if (std::isfinite(out.min_airspace_margin_m))
+    airspace_margin_m(config.airspace, trajectory.sample(out.min_airspace_margin_t_s).position,
+                      config.scene.start_m.value_or(Vec3::Zero()).z(), &out.airspace_limit);
   return out;
 }
 
@@ -135,6 +145,18 @@ std::vector<std::string> violations_of(const TrajectoryChecks& c, const Trajecto
       << std::setprecision(2) << c.ground_intrusion_t_s << " s near (" << p.x() << ", " << p.y() << ", " << p.z()
       << "), " << std::setprecision(3) << c.ground_intrusion_m << " m below the lowest allowed there ("
       << c.ground_allowed_z_m - *scene.ground_z_m << " m: scene.drone_radius_m, or lower on the legs of a start below the ground)";
+    out.push_back(s.str());
+  }
+  if (c.min_airspace_margin_m < scene.drone_radius_m) {
+    const Vec3 p = at(c.min_airspace_margin_t_s);
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(3);
+    s << "the flight breaks the airspace: " << (c.min_airspace_margin_m < 0.0 ? "it is " : "it comes within ")
+      << std::abs(c.min_airspace_margin_m) << " m " << (c.min_airspace_margin_m < 0.0 ? "inside " : "of ")
+      << c.airspace_limit << " at t = " << std::setprecision(2) << c.min_airspace_margin_t_s << " s near ("
+      << p.x() << ", " << p.y() << ", " << p.z() << "); it must keep scene.drone_radius_m = " << std::setprecision(3)
+      << scene.drone_radius_m << " m from every limit";
     out.push_back(s.str());
   }
   return out;

@@ -6,6 +6,8 @@
 //   cover (greedy_flow.cpp, the default: see docs/benchmark.md, "What each step contributes").
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+
 #include "fcplan/core/error.hpp"
 #include "fcplan/viewpoints/uncovered.hpp"
 #include "generator.hpp"
@@ -101,11 +103,17 @@ void Generator::finish(const std::vector<Candidate>& chosen, const std::vector<U
       why[k] = a.found ? UnseenReason::kOccluded : a.reason;
     }
   });
-  for (UnseenReason r : why) {
+  for (std::size_t k = 0; k < unseen.size(); ++k) {
+    const UnseenReason r = why[k];
     if (r == UnseenReason::kGimbal) ++out.unseen_gimbal;
     else if (r == UnseenReason::kInternal) ++out.unseen_internal;
+    else if (r == UnseenReason::kAirspace) ++out.unseen_airspace;
     else ++out.unseen_occluded;
+    if (r == UnseenReason::kAirspace)
+      out.airspace_only_points.insert(out.airspace_only_points.end(), units_.points_begin(unseen[k]),
+                                      units_.points_end(unseen[k]));
   }
+  std::sort(out.airspace_only_points.begin(), out.airspace_only_points.end());
 }
 
 }  // namespace detail
@@ -121,6 +129,7 @@ ViewpointResult generate_viewpoints(const SurfaceCloud& cloud, const Decompositi
   const RayOwners owners = ray_owners(cloud.points.size(), decomposition.decomposition);
   mark_internal_space(cloud.points, owners, out.map);
   out.enclosed_voxels = mark_enclosed_space(out.map, config.scene.flight_floor_m());
+  out.enclosed_voxels += mark_airspace_limits(out.map, config);
   out.map_time_ms = detail::ms_since(start);
   detail::Generator generator(cloud.points, decomposition.decomposition, config, out.map, owners);
   if (config.viewpoints.method == ViewpointMethod::kPaper) generator.run_paper(out);

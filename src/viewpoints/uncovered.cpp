@@ -31,7 +31,7 @@ UnitAttempt sample_for_unit(const SurfaceUnits& units, const std::vector<Vec3>& 
   bases.push_back(-normal);
   const double tilt = deg2rad(30.0);
   UnitAttempt attempt;
-  bool any_safe = false, any_unclamped = false;
+  bool any_safe = false, any_unclamped = false, forbidden_sees = false;
   for (double share : kRepairDistanceShares) {
     for (const Vec3& base : bases) {
       Vec3 e1, e2;
@@ -44,7 +44,9 @@ UnitAttempt sample_for_unit(const SurfaceUnits& units, const std::vector<Vec3>& 
       for (const Vec3& d : dirs) {
         bool clamped = false;
         const Pose pose = pose_looking_back(target, d, share * distance_m, visibility.camera(), &clamped);
-        if (!safety.safe(pose.position)) continue;
+        const SafetyModel::Verdict verdict = safety.check(pose.position);
+        if (verdict == SafetyModel::Verdict::kAirspace && !forbidden_sees) forbidden_sees = visibility.sees_unit(pose, u);
+        if (verdict != SafetyModel::Verdict::kSafe) continue;
         any_safe = true;
         any_unclamped = any_unclamped || !clamped;
         if (visibility.sees_unit(pose, u)) {
@@ -55,7 +57,9 @@ UnitAttempt sample_for_unit(const SurfaceUnits& units, const std::vector<Vec3>& 
       }
     }
   }
-  attempt.reason = !any_safe ? UnseenReason::kInternal : (!any_unclamped ? UnseenReason::kGimbal : UnseenReason::kOccluded);
+  attempt.reason = forbidden_sees ? UnseenReason::kAirspace
+                   : !any_safe    ? UnseenReason::kInternal
+                   : (!any_unclamped ? UnseenReason::kGimbal : UnseenReason::kOccluded);
   return attempt;
 }
 

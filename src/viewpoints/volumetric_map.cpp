@@ -5,21 +5,55 @@
 #include <atomic>
 #include <cmath>
 
+#include "fcplan/geometry/airspace_voxels.hpp"
 #include "fcplan/geometry/free_components.hpp"
 #include "fcplan/viewpoints/steps.hpp"
 
 namespace fcplan {
+
+namespace {
+
+// Whether a limit lies where the flight can come: within the viewpoints' distance of the structure or
+// the start, grown by the inflation, four voxels and the trajectory corridors' default growth
+// (TrajectoryConfig's corridor_growth_m, 3 m) beyond the path. Limits farther out cost nothing; the
+// trajectory check still measures every sample against every limit.
+constexpr double kCorridorGrowthM = 3.0;
+bool airspace_in_reach(const Aabb& cloud_box, const ViewpointStageConfig& config) {
+  if (config.airspace.empty()) return false;
+  const Vec3 start = *config.scene.start_m;
+  const double res = *config.scene.map_resolution_m;
+  const double reach = *config.viewpoints.distance_m + config.scene.drone_radius_m + config.viewpoints.safe_margin_m +
+                       4.0 * res + kCorridorGrowthM;
+  const Aabb box{cloud_box.min.cwiseMin(start) - Vec3::Constant(reach), cloud_box.max.cwiseMax(start) + Vec3::Constant(reach)};
+  return airspace_reaches(config.airspace, box, start.z());
+}
+
+}  // namespace
 
 VoxelMap build_volumetric_map(const std::vector<Vec3>& points, const ViewpointStageConfig& config) {
   const double res = *config.scene.map_resolution_m;
   const double inflation = config.scene.drone_radius_m + config.viewpoints.safe_margin_m;
   // Padding: the inflation must fit inside the grid around the outermost points.
   const double padding = std::ceil(inflation / res + 1.0) * res;
+  Aabb box = bounds_of(points);
+  const bool airspace = airspace_in_reach(box, config);
+  if (airspace) {
+    // The flight stays in the map (mark_airspace): it reaches past the viewpoints' distance from the
+    // structure, and around the start.
+    const Vec3 start = *config.scene.start_m;
+    const Aabb cloud_box = box;
+    box = Aabb{box.min.cwiseMin(start), box.max.cwiseMax(start)};
+    const double reach = *config.viewpoints.distance_m + inflation + 4.0 * res;
+    box = airspace_map_bounds(box, reach, config.airspace, start.z(), inflation, res);
+    // Grown by whole voxels: the lattice stays the one the cloud alone gets.
+    box.min = cloud_box.min - ((cloud_box.min - box.min) / res).array().ceil().matrix() * res;
+  }
   VoxelMap map;
-  map.occupied = VoxelGrid(bounds_of(points), res, padding);
+  map.occupied = VoxelGrid(box, res, padding);
   map.occupied.mark_points(points, 1);
   map.inflated = map.occupied.inflated(inflation);
-  map.internal = VoxelGrid(bounds_of(points), res, padding);
+  map.internal = VoxelGrid(box, res, padding);
+  if (airspace) map.airspace = VoxelGrid(box, res, padding);  // marked by mark_airspace_limits
   return map;
 }
 
@@ -95,6 +129,45 @@ bool sampling_ray(const std::vector<Vec3>& points, const RayOwners& owners, std:
   return true;
 }
 
+std::size_t mark_airspace_limits(VoxelMap& map, const ViewpointStageConfig& config) {
+  if (map.airspace.size() == 0 || map.inflated.size() == 0) return 0;  // no limit within reach
+  const Vec3 start = *config.scene.start_m;
+  mark_airspace(map.airspace, config.airspace, start.z(), config.scene.drone_radius_m + config.viewpoints.safe_margin_m);
+  auto& inflated = map.inflated.data();
+  const auto& forbidden = map.airspace.data();
+  for (std::size_t k = 0; k < inflated.size(); ++k) inflated[k] |= forbidden[k];
+  // The components of the free space; the start's (or those of its free neighbours, when its own
+  // voxel is blocked) are the reachable ones.
+  const FreeComponents free = free_components(map.inflated, &map.internal);
+  const Index3 d = map.inflated.dims();
+  const auto label_at = [&](const Index3& v) -> std::int32_t {
+    if (!map.inflated.inside(v)) return -1;
+    const std::size_t row = static_cast<std::size_t>(v.y()) + static_cast<std::size_t>(v.z()) * d.y();
+    for (std::size_t i = free.row_first[row]; i < free.row_first[row + 1]; ++i)
+      if (free.runs[i].x0 <= v.x() && v.x() < free.runs[i].x1) return free.label[i];
+    return -1;
+  };
+  const Index3 s = map.inflated.index_of(start);
+  std::vector<std::int32_t> reachable;
+  if (const std::int32_t l = label_at(s); l >= 0) reachable.push_back(l);
+  for (int dz = -1; dz <= 1 && reachable.empty(); ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (const std::int32_t l = label_at(s + Index3(dx, dy, dz)); l >= 0) reachable.push_back(l);
+  if (reachable.empty()) return 0;  // a start boxed in: the path search reports what it cannot reach
+  LargeVector<std::uint8_t>& internal = map.internal.data();
+  std::size_t marked = 0;
+  for (std::size_t row = 0; row + 1 < free.row_first.size(); ++row)
+    for (std::size_t i = free.row_first[row]; i < free.row_first[row + 1]; ++i) {
+      if (std::find(reachable.begin(), reachable.end(), free.label[i]) != reachable.end()) continue;
+      const std::size_t base = free.row_base(row, d);
+      std::fill(internal.begin() + static_cast<std::ptrdiff_t>(base + free.runs[i].x0),
+                internal.begin() + static_cast<std::ptrdiff_t>(base + free.runs[i].x1), std::uint8_t{1});
+      marked += static_cast<std::size_t>(free.runs[i].x1 - free.runs[i].x0);
+    }
+  return marked;
+}
+
 SafetyModel::SafetyModel(const VoxelMap& map, const SurfaceUnits& units, const std::vector<Vec3>& points,
                          const ViewpointStageConfig& config)
     : map_(map),
@@ -105,11 +178,21 @@ SafetyModel::SafetyModel(const VoxelMap& map, const SurfaceUnits& units, const s
       // above it (this binds only when the safe height is below the drone radius + half a voxel).
       min_z_(std::max(config.scene.ground_z_m.value_or(0.0) + config.scene.ground_safe_height_m,
                       config.scene.flight_floor_m() + 0.5 * *config.scene.map_resolution_m)),
-      clearance_m_(*config.viewpoints.min_clearance_m) {}
+      clearance_m_(*config.viewpoints.min_clearance_m),
+      inflation_m_(config.scene.drone_radius_m + config.viewpoints.safe_margin_m),
+      airspace_(map.airspace.size() > 0 ? &map.airspace : nullptr) {}
 
 SafetyModel::Verdict SafetyModel::check(const Vec3& p) const {
   if (has_ground_ && p.z() < min_z_) return Verdict::kBelowGround;
   if (map_.internal.at(p) != 0) return Verdict::kInternal;
+  if (airspace_) {
+    // The airspace's voxels are in `inflated` too: a forbidden pose is kAirspace unless the cloud
+    // alone would refuse it.
+    const Index3 v = airspace_->index_of(p);
+    if (!airspace_->inside(v) || airspace_->get(v) != 0)
+      return units_.any_point_within(points_, p, std::max(clearance_m_, inflation_m_)) ? Verdict::kTooClose
+                                                                                       : Verdict::kAirspace;
+  }
   if (map_.inflated.at(p) != 0) return Verdict::kTooClose;
   if (clearance_m_ > 0.0 && units_.any_point_within(points_, p, clearance_m_)) return Verdict::kTooClose;
   return Verdict::kSafe;

@@ -34,6 +34,10 @@ struct TrajectoryChecks {
   // the ground); not above 0 when none does.
   double ground_intrusion_m = -std::numeric_limits<double>::infinity(), ground_intrusion_t_s = 0.0;
   double ground_allowed_z_m = 0.0;  // the lowest height allowed at that sample
+  // With an airspace: the smallest distance from a sample to a limit (core/airspace.hpp; negative
+  // when one breaks it), when, and which limit; infinite without an airspace.
+  double min_airspace_margin_m = std::numeric_limits<double>::infinity(), min_airspace_margin_t_s = 0.0;
+  std::string airspace_limit;
 };
 
 // Samples at t = 0, dt, 2 dt, ... and the end. `corridors`/`piece_corridor` may be empty (no corridor
@@ -45,7 +49,7 @@ TrajectoryChecks check_trajectory(const Trajectory& trajectory, const KdTree& cl
 // The violations of `checks` (limits exceeded by more than config.trajectory.advanced.limit_tolerance, pitch
 // outside the camera's range by more than that share of the bound, clearance below the drone radius,
 // and with a ground, a sample within the drone radius of it outside the legs of a start that lies
-// lower).
+// lower, and a sample closer than the drone radius to an airspace limit).
 std::vector<std::string> violations_of(const TrajectoryChecks& checks, const Trajectory& trajectory,
                                        const TrajectoryStageConfig& config);
 

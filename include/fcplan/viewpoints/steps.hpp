@@ -45,13 +45,19 @@ std::size_t mark_enclosed_space(VoxelMap& map, double floor_z = -std::numeric_li
 // away from the point's oriented skeleton point. False when the point has no owner.
 bool sampling_ray(const std::vector<Vec3>& points, const RayOwners& owners, std::uint32_t i, Vec3& direction);
 
+// With an airspace (config.airspace set): marks the voxels it forbids in map.airspace and in
+// map.inflated (geometry/airspace_voxels.hpp), then, as internal, the free voxels the start cannot
+// reach through free space (pockets the limits close off). Returns the voxels marked internal.
+std::size_t mark_airspace_limits(VoxelMap& map, const ViewpointStageConfig& config);
+
 // ---- safety of a viewpoint position ------------------------------------------------------------
 
 class SafetyModel {
  public:
   SafetyModel(const VoxelMap& map, const SurfaceUnits& units, const std::vector<Vec3>& points,
               const ViewpointStageConfig& config);
-  enum class Verdict { kSafe, kInternal, kTooClose, kBelowGround };
+  // kAirspace: the pose would be safe but for the airspace (outside the map, or in a voxel it forbids).
+  enum class Verdict { kSafe, kInternal, kTooClose, kBelowGround, kAirspace };
   Verdict check(const Vec3& p) const;
   bool safe(const Vec3& p) const { return check(p) == Verdict::kSafe; }
 
@@ -62,6 +68,8 @@ class SafetyModel {
   bool has_ground_;
   double min_z_;
   double clearance_m_;
+  double inflation_m_;
+  const VoxelGrid* airspace_;  // null without an airspace
 };
 
 // ---- candidates (eq. 3) ------------------------------------------------------------------------
@@ -85,7 +93,8 @@ std::vector<std::uint32_t> seed_units(const SurfaceUnits& units, const std::vect
                                       int spacing);
 
 // Why a surface unit has no viewpoint that sees it.
-enum class UnseenReason : std::uint8_t { kNone, kOccluded, kGimbal, kInternal };
+// kAirspace: a pose the airspace forbids (SafetyModel's kAirspace) would see it, no allowed one does.
+enum class UnseenReason : std::uint8_t { kNone, kOccluded, kGimbal, kInternal, kAirspace };
 
 // ---- V-C: iterative updates of viewpoint pose ---------------------------------------------------
 

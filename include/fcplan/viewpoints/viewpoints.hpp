@@ -17,7 +17,10 @@ struct VoxelMap {
   VoxelGrid occupied;  // 1 where the cloud has points
   VoxelGrid inflated;  // 1 where a drone centre would come closer than drone radius (+ margin)
   VoxelGrid internal;  // 1 inside the structure (between the skeleton and the surface), and in
-                       // free pockets the outside cannot reach (mark_enclosed_space)
+                       // free pockets the outside cannot reach (mark_enclosed_space), or, with an
+                       // airspace, the start cannot reach (mark_cut_off_space)
+  VoxelGrid airspace;  // with an airspace: 1 where it forbids a drone centre (mark_airspace), also
+                       // set in `inflated`; empty without one
   // Whether a drone centred at p is safe (not inflated, not internal, above the ground if any).
   bool is_free(const Vec3& p) const { return inflated.at(p) == 0 && internal.at(p) == 0; }
 };
@@ -49,8 +52,10 @@ struct ViewpointResult {
   std::vector<int> count_per_subspace;
   // Surface voxels that stayed unseen, by reason: every safe pose tried was occluded; only poses
   // beyond the gimbal's pitch range would see them; no safe pose near them (inside the structure,
-  // too close to it, below the ground).
-  int unseen_occluded = 0, unseen_gimbal = 0, unseen_internal = 0;
+  // too close to it, below the ground); only poses the airspace forbids would see them.
+  int unseen_occluded = 0, unseen_gimbal = 0, unseen_internal = 0, unseen_airspace = 0;
+  // The cloud points of the units seen only from forbidden space (unseen_airspace), ascending.
+  std::vector<std::uint32_t> airspace_only_points;
   std::size_t enclosed_voxels = 0;       // free map voxels the outside cannot reach, marked internal
   int surface_voxels = 0;                // coverage units (occupied map voxels)
   std::uint64_t total_points = 0;        // cloud points in them
