@@ -1,5 +1,8 @@
 #include "fcplan/io/plan_folder.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "fcplan/io/cloud_io.hpp"
 #include "fcplan/io/config_file.hpp"
 #include "fcplan/io/decomposition_file.hpp"
@@ -74,6 +77,26 @@ json viewpoint_steps_json(const ViewpointResult& vr) {
   return steps;
 }
 
+// The airspace's figures: its limits, the flight's nearest approach, and the points of the structure
+// that only forbidden poses see (their share of the cloud, and their indices for the viewer).
+json airspace_report(const ScenePlan& s) {
+  const Airspace& a = s.config.airspace;
+  const ViewpointResult& vr = s.plan.viewpoints;
+  const double total = static_cast<double>(std::max<std::uint64_t>(1, vr.total_points));
+  json out = {{"keep_out_boxes", a.keep_out_boxes_m.size()},
+              {"keep_out_prisms", a.keep_out_prisms.size()},
+              {"fence", !a.fence_m.empty()},
+              {"ceiling_m", a.ceiling_m ? json(*a.ceiling_m) : json(nullptr)},
+              {"min_airspace_margin_m", nullptr},
+              {"seen_only_from_forbidden_percent", 100.0 * static_cast<double>(vr.airspace_only_points.size()) / total},
+              {"seen_only_from_forbidden_points", vr.airspace_only_points.size()},
+              {"seen_only_from_forbidden_units", vr.unseen_airspace},
+              {"seen_only_from_forbidden_point_indices", vr.airspace_only_points}};
+  if (s.plan.trajectory && std::isfinite(s.plan.trajectory->checks.min_airspace_margin_m))
+    out["min_airspace_margin_m"] = s.plan.trajectory->checks.min_airspace_margin_m;
+  return out;
+}
+
 }  // namespace
 
 json plan_report(const ScenePlan& s, std::size_t points, const PlanSource& source) {
@@ -108,7 +131,9 @@ json plan_report(const ScenePlan& s, std::size_t points, const PlanSource& sourc
                       {"viewpoints_per_subspace", vr.count_per_subspace},
                       {"waypoints", plan.path().waypoints.size()}};
   report["viewpoint_steps"] = viewpoint_steps_json(vr);
-  report["unseen"] = {{"occluded", vr.unseen_occluded}, {"gimbal", vr.unseen_gimbal}, {"internal", vr.unseen_internal}};
+  report["unseen"] = {{"occluded", vr.unseen_occluded}, {"gimbal", vr.unseen_gimbal}, {"internal", vr.unseen_internal},
+                      {"airspace", vr.unseen_airspace}};
+  if (!s.config.airspace.empty()) report["airspace"] = airspace_report(s);
   const auto& pt = plan.planning.timing;
   report["timings_ms"] = {{"read", source.read_ms},
                           {"decomposition", plan.decomposition.time_ms},
