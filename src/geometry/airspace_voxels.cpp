@@ -50,20 +50,33 @@ std::size_t mark_airspace(VoxelGrid& grid, const Airspace& a, double home_z, dou
     for (int x = 0; x < d.x(); ++x) {
       const std::array<double, 2> lo{o.x() + x * res, o.y() + y * res}, hi{lo[0] + res, lo[1] + res};
       const double cx = lo[0] + 0.5 * res, cy = lo[1] + 0.5 * res;
-      const bool shell = x == 0 || y == 0 || x == d.x() - 1 || y == d.y() - 1;
-      if (shell || (!a.fence_m.empty() && (!ring_contains(a.fence_m, cx, cy) ||
-                                           ring_rectangle_distance(a.fence_m, lo, hi) < inflation_m))) {
+      if (!a.fence_m.empty() &&
+          (!ring_contains(a.fence_m, cx, cy) || ring_rectangle_distance(a.fence_m, lo, hi) < inflation_m)) {
         mark_run(x, y, 0, d.z() - 1);
         continue;
       }
-      mark_run(x, y, 0, 0);
-      mark_run(x, y, std::min(ceiling_first, d.z() - 1), d.z() - 1);
+      mark_run(x, y, ceiling_first, d.z() - 1);
       for (std::size_t i = 0; i < a.keep_out_prisms.size(); ++i) {
         const Ring& ring = a.keep_out_prisms[i].polygon;
         if (ring_contains(ring, cx, cy) || ring_rectangle_distance(ring, lo, hi) < inflation_m)
           mark_run(x, y, prism_layers[i][0], prism_layers[i][1]);
       }
     }
+  return marked;
+}
+
+std::size_t close_faces(VoxelGrid& grid, const std::array<std::array<bool, 2>, 3>& faces) {
+  const Index3 d = grid.dims();
+  std::size_t marked = 0;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const Index3 v = grid.unlinear(k);
+    bool outer = false;
+    for (int axis = 0; axis < 3; ++axis)
+      outer = outer || (faces[axis][0] && v[axis] == 0) || (faces[axis][1] && v[axis] == d[axis] - 1);
+    if (!outer) continue;
+    marked += grid.data()[k] == 0;
+    grid.data()[k] = 1;
+  }
   return marked;
 }
 

@@ -13,19 +13,35 @@ namespace fcplan {
 
 namespace {
 
-// Whether a limit lies where the flight can come: within the viewpoints' distance of the structure or
-// the start, grown by the inflation, four voxels and the trajectory corridors' default growth
-// (TrajectoryConfig's corridor_growth_m, 3 m) beyond the path. Limits farther out cost nothing; the
-// trajectory check still measures every sample against every limit.
+// The trajectory's corridors grow up to TrajectoryConfig's corridor_growth_m (3 m by default) beyond
+// the path between viewpoints: the flight's reach from the structure and the start is the viewpoint
+// distance, the inflation, four voxels and that growth.
 constexpr double kCorridorGrowthM = 3.0;
-bool airspace_in_reach(const Aabb& cloud_box, const ViewpointStageConfig& config) {
-  if (config.airspace.empty()) return false;
-  const Vec3 start = *config.scene.start_m;
-  const double res = *config.scene.map_resolution_m;
+
+// Which faces of the map grow out to the flight's reach and close there: those with a limit in the
+// slab beyond them, within the reach of `base` (the structure and the start). A point within the
+// reach that the grown map leaves out lies beyond a face whose slab holds no limit. Limits farther
+// out cost nothing; the trajectory check still measures every sample against every limit.
+struct MapFaces {
+  bool airspace = false;  // some limit lies within the reach: the map marks it
+  std::array<std::array<bool, 2>, 3> grow{};
+};
+MapFaces faces_to_grow(const Aabb& base, const ViewpointStageConfig& config) {
+  MapFaces out;
+  if (config.airspace.empty()) return out;
+  const double home_z = config.scene.start_m->z();
   const double reach = *config.viewpoints.distance_m + config.scene.drone_radius_m + config.viewpoints.safe_margin_m +
-                       4.0 * res + kCorridorGrowthM;
-  const Aabb box{cloud_box.min.cwiseMin(start) - Vec3::Constant(reach), cloud_box.max.cwiseMax(start) + Vec3::Constant(reach)};
-  return airspace_reaches(config.airspace, box, start.z());
+                       4.0 * *config.scene.map_resolution_m + kCorridorGrowthM;
+  const Aabb r{base.min - Vec3::Constant(reach), base.max + Vec3::Constant(reach)};
+  out.airspace = airspace_reaches(config.airspace, r, home_z);
+  for (int k = 0; k < 3 && out.airspace; ++k)
+    for (int side = 0; side < 2; ++side) {
+      Aabb slab = r;
+      if (side == 0) slab.max[k] = base.min[k];
+      else slab.min[k] = base.max[k];
+      out.grow[k][side] = airspace_reaches(config.airspace, slab, home_z);
+    }
+  return out;
 }
 
 }  // namespace
@@ -35,25 +51,36 @@ VoxelMap build_volumetric_map(const std::vector<Vec3>& points, const ViewpointSt
   const double inflation = config.scene.drone_radius_m + config.viewpoints.safe_margin_m;
   // Padding: the inflation must fit inside the grid around the outermost points.
   const double padding = std::ceil(inflation / res + 1.0) * res;
-  Aabb box = bounds_of(points);
-  const bool airspace = airspace_in_reach(box, config);
-  if (airspace) {
-    // The flight stays in the map (mark_airspace): it reaches past the viewpoints' distance from the
-    // structure, and around the start.
+  const Aabb cloud_box = bounds_of(points);
+  Aabb box = cloud_box;
+  MapFaces faces;
+  if (!config.airspace.empty()) {
+    // With a limit in reach the map holds the start, and its faces with a limit beyond them reach
+    // past the viewpoints' distance from the structure (cut at the fence and the ceiling).
     const Vec3 start = *config.scene.start_m;
-    const Aabb cloud_box = box;
-    box = Aabb{box.min.cwiseMin(start), box.max.cwiseMax(start)};
-    const double reach = *config.viewpoints.distance_m + inflation + 4.0 * res;
-    box = airspace_map_bounds(box, reach, config.airspace, start.z(), inflation, res);
-    // Grown by whole voxels: the lattice stays the one the cloud alone gets.
-    box.min = cloud_box.min - ((cloud_box.min - box.min) / res).array().ceil().matrix() * res;
+    const Aabb base{cloud_box.min.cwiseMin(start), cloud_box.max.cwiseMax(start)};
+    faces = faces_to_grow(base, config);
+    if (faces.airspace) {
+      const Aabb grown = airspace_map_bounds(base, *config.viewpoints.distance_m + inflation + 4.0 * res,
+                                             config.airspace, start.z(), inflation, res);
+      box = base;
+      for (int k = 0; k < 3; ++k) {
+        if (faces.grow[k][0]) box.min[k] = grown.min[k];
+        if (faces.grow[k][1]) box.max[k] = grown.max[k];
+      }
+      // Grown by whole voxels: the lattice stays the one the cloud alone gets.
+      box.min = cloud_box.min - ((cloud_box.min - box.min) / res).array().ceil().matrix() * res;
+    }
   }
   VoxelMap map;
   map.occupied = VoxelGrid(box, res, padding);
   map.occupied.mark_points(points, 1);
   map.inflated = map.occupied.inflated(inflation);
   map.internal = VoxelGrid(box, res, padding);
-  if (airspace) map.airspace = VoxelGrid(box, res, padding);  // marked by mark_airspace_limits
+  if (faces.airspace) {
+    map.airspace = VoxelGrid(box, res, padding);  // the limits: mark_airspace_limits
+    close_faces(map.airspace, faces.grow);
+  }
   return map;
 }
 

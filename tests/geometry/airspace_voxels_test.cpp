@@ -52,17 +52,39 @@ TEST(AirspaceVoxels, EveryPointNearALimitIsBlockedAndNoBlockedVoxelIsFarFromOne)
   }
 }
 
-TEST(AirspaceVoxels, TheGridsOuterLayerIsBlockedSoTheFlightStaysInTheMap) {
-  Airspace a;
-  a.ceiling_m = 100.0;  // far above the grid: only the outer layer is marked
+TEST(AirspaceVoxels, ClosedFacesKeepTheFlightInTheMap) {
   VoxelGrid grid(Aabb{Vec3(0, 0, 0), Vec3(4, 4, 4)}, 0.5, 0.0);
-  const std::size_t marked = mark_airspace(grid, a, 0.0, 0.3);
   const Index3 d = grid.dims();
-  EXPECT_EQ(marked, grid.size() - static_cast<std::size_t>((d.x() - 2) * (d.y() - 2) * (d.z() - 2)));
-  EXPECT_EQ(grid.get(Index3(1, 1, 1)), 0);
-  EXPECT_EQ(grid.get(Index3(1, 1, 0)), 1);
-  EXPECT_EQ(grid.get(Index3(1, 1, d.z() - 1)), 1);
+  EXPECT_EQ(close_faces(grid, {{{true, false}, {false, false}, {false, true}}}),
+            static_cast<std::size_t>(d.y() * d.z() + d.x() * d.y() - d.y()));  // x = 0 and the top, sharing a row
+  EXPECT_EQ(grid.get(Index3(0, 3, 3)), 1);
+  EXPECT_EQ(grid.get(Index3(d.x() - 1, 3, 3)), 0);
+  EXPECT_EQ(grid.get(Index3(3, 3, d.z() - 1)), 1);
+  EXPECT_EQ(grid.get(Index3(3, 3, 0)), 0);
+  Airspace far;
+  far.ceiling_m = 100.0;  // above the grid: nothing to mark
+  EXPECT_EQ(mark_airspace(grid, far, 0.0, 0.3), 0u);
   EXPECT_EQ(mark_airspace(grid, Airspace{}, 0.0, 0.3), 0u);
+}
+
+TEST(AirspaceVoxels, ALimitReachesABoxWhenItForbidsAPointOfIt) {
+  const Aabb box{Vec3(0, 0, 0), Vec3(10, 10, 10)};
+  Airspace a;
+  a.keep_out_boxes_m = {{11, 0, 0, 12, 1, 1}};
+  EXPECT_FALSE(airspace_reaches(a, box, 0.0));
+  a.keep_out_boxes_m = {{9, 9, 9, 12, 12, 12}};
+  EXPECT_TRUE(airspace_reaches(a, box, 0.0));
+  a.keep_out_boxes_m.clear();
+  a.fence_m = {{-1, -1}, {11, -1}, {11, 11}, {-1, 11}, {-1, -1}};
+  EXPECT_FALSE(airspace_reaches(a, box, 0.0));
+  a.fence_m = {{-1, -1}, {9, -1}, {9, 11}, {-1, 11}, {-1, -1}};
+  EXPECT_TRUE(airspace_reaches(a, box, 0.0));
+  a.fence_m = {{20, 20}, {30, 20}, {30, 30}, {20, 20}};  // the box lies outside it
+  EXPECT_TRUE(airspace_reaches(a, box, 0.0));
+  a.fence_m.clear();
+  a.ceiling_m = 11.0;
+  EXPECT_FALSE(airspace_reaches(a, box, 0.0));
+  EXPECT_TRUE(airspace_reaches(a, box, -2.0));
 }
 
 TEST(AirspaceVoxels, MapBoundsReachPastTheStructureButNotPastTheLimits) {
