@@ -58,6 +58,63 @@ std::optional<Vec3> report_offset(const json& r) {
   return std::nullopt;
 }
 
+// The airspace of report.json's parameters (config_json's nesting); InputError naming the entry when
+// it does not read back.
+Airspace report_airspace(const json& r, const std::string& file) {
+  Airspace a;
+  if (!r.contains("parameters") || !r["parameters"].is_object() || !r["parameters"].contains("airspace")) return a;
+  const json& j = r["parameters"]["airspace"];
+  const auto bad = [&](const std::string& key) {
+    return InputError(file + ": parameters.airspace." + key + " does not read back; rewrite the plan with `fcplan plan`");
+  };
+  const auto ring = [&](const json& v, const std::string& key) {
+    Ring out;
+    if (!v.is_array()) throw bad(key);
+    for (const json& p : v) {
+      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) throw bad(key);
+      out.push_back({p[0].get<double>(), p[1].get<double>()});
+    }
+    return out;
+  };
+  try {
+    if (j.contains("keep_out_boxes_m") && !j["keep_out_boxes_m"].is_null())
+      for (const json& b : j.at("keep_out_boxes_m")) a.keep_out_boxes_m.push_back(b.get<std::array<double, 6>>());
+    if (j.contains("keep_out_prisms") && !j["keep_out_prisms"].is_null())
+      for (std::size_t i = 0; i < j["keep_out_prisms"].size(); ++i) {
+        const json& p = j["keep_out_prisms"][i];
+        a.keep_out_prisms.push_back({ring(p.at("polygon"), "keep_out_prisms[" + std::to_string(i) + "].polygon"),
+                                     p.at("floor_m").get<double>(), p.at("ceiling_m").get<double>()});
+      }
+    if (j.contains("fence_m") && !j["fence_m"].is_null()) a.fence_m = ring(j["fence_m"], "fence_m");
+    if (j.contains("ceiling_m") && j["ceiling_m"].is_number()) a.ceiling_m = j["ceiling_m"].get<double>();
+  } catch (const json::exception&) {
+    throw bad("");
+  }
+  return a;
+}
+
+// The airspace's limits as geodetic rings with heights above home.
+std::vector<MissionArea> mission_areas(const Airspace& a, const Georeference& georef, const Vec3& home_m) {
+  std::vector<MissionArea> out;
+  const auto geo_ring = [&](const Ring& ring) {
+    std::vector<GeoPoint> g;
+    for (std::size_t i = 0; i + 1 < ring.size(); ++i) g.push_back(georef.to_geodetic(Vec3(ring[i][0], ring[i][1], home_m.z())));
+    return g;
+  };
+  if (!a.fence_m.empty()) out.push_back({"fence", true, geo_ring(a.fence_m), std::nullopt, a.ceiling_m});
+  for (std::size_t i = 0; i < a.keep_out_boxes_m.size(); ++i) {
+    const auto& b = a.keep_out_boxes_m[i];
+    const Ring r{{b[0], b[1]}, {b[3], b[1]}, {b[3], b[4]}, {b[0], b[4]}, {b[0], b[1]}};
+    out.push_back({"keep_out_boxes_m[" + std::to_string(i) + "]", false, geo_ring(r), b[2] - home_m.z(), b[5] - home_m.z()});
+  }
+  for (std::size_t i = 0; i < a.keep_out_prisms.size(); ++i) {
+    const KeepOutPrism& p = a.keep_out_prisms[i];
+    out.push_back({"keep_out_prisms[" + std::to_string(i) + "]", false, geo_ring(p.polygon), p.floor_m - home_m.z(),
+                   p.ceiling_m - home_m.z()});
+  }
+  return out;
+}
+
 }  // namespace
 
 PlanFolder read_plan_folder(const std::filesystem::path& dir) {
@@ -80,6 +137,7 @@ PlanFolder read_plan_folder(const std::filesystem::path& dir) {
     plan.v_max_mps = report_param(r, "limits", "v_max_mps");
     plan.yaw_rate_max_radps = report_param(r, "limits", "yaw_rate_max_radps");
     plan.cloud_offset_m = report_offset(r);
+    plan.airspace = report_airspace(r, report.string());
     if (r.contains("violations") && r["violations"].is_array())
       for (const auto& v : r["violations"])
         plan.violations.push_back(v.is_string() ? v.get<std::string>() : v.dump());
@@ -175,6 +233,8 @@ Mission build_mission(const PlanFolder& plan, const Georeference& georef, const 
   }
   for (int v = 0; v < static_cast<int>(plan.viewpoints.size()); ++v)
     if (!visited.count(v)) m.viewpoints_not_on_path.push_back(v);
+  m.areas = mission_areas(plan.airspace, georef, m.home_m);
+  m.ceiling_height_m = plan.airspace.ceiling_m;
   return m;
 }
 

@@ -88,6 +88,35 @@ int default_max_items(const std::string& format, Autopilot autopilot) {
   return autopilot == Autopilot::px4 ? 500 : 700;
 }
 
+namespace {
+
+// What of the plan's airspace the format cannot carry: DJI WPML has no fence field; QGroundControl's
+// fence polygons have no heights (the ceiling, and a keep-out that does not span the flight's heights,
+// are left to the controller's own parameters).
+void check_airspace(const Mission& m, const std::string& format, MissionCheck& c) {
+  if (m.areas.empty() && !m.ceiling_height_m) return;
+  if (format == "wpml") {
+    add(c, "airspace_not_in_file", "wpml: DJI WPML has no fence field: the plan's airspace (polygons: " +
+        std::to_string(m.areas.size()) + (m.ceiling_height_m ? ", a ceiling of " +
+        fixed(*m.ceiling_height_m) + " m" : "") + ") is not in mission.kmz; set the geofence and altitude limit "
+        "in DJI Pilot 2 or FlightHub 2 by hand (mission.kml draws them)");
+    return;
+  }
+  if (format != "qgc") return;
+  if (m.ceiling_height_m)
+    add(c, "airspace_not_in_file", "qgc: QGroundControl's fence polygons have no height: the ceiling of " +
+        fixed(*m.ceiling_height_m) + " m above home is not in mission.plan; set it on the controller "
+        "(PX4 GF_MAX_VER_DIST, ArduPilot FENCE_ALT_MAX)");
+  for (const MissionArea& a : m.areas)
+    if (!a.inclusion && ((a.floor_height_m && *a.floor_height_m > c.min_height_m) ||
+                         (a.ceiling_height_m && *a.ceiling_height_m < c.max_height_m)))
+      add(c, "airspace_not_in_file", "qgc: " + a.name + " is a keep-out from " + fixed(a.floor_height_m.value_or(0.0)) +
+          " to " + fixed(a.ceiling_height_m.value_or(0.0)) + " m above home, but QGroundControl's exclusion "
+          "polygon holds at every height: the controller may call a breach where the plan passes over or under it");
+}
+
+}  // namespace
+
 MissionCheck check_mission(const Mission& m, const MissionLimits& lim, const std::string& format, int items,
                            int max_items) {
   MissionCheck c;
@@ -116,6 +145,7 @@ MissionCheck check_mission(const Mission& m, const MissionLimits& lim, const std
   for (int v : m.viewpoints_not_on_path)
     add(c, "viewpoint_missing", "viewpoint " + std::to_string(v) +
         " is not on the path: no photo is taken there; the plan folder's files may be inconsistent");
+  check_airspace(m, format, c);
   check_heights(m, lim, c);
   check_legs(m, lim, c);
   check_gimbal(m, c);

@@ -59,6 +59,59 @@ std::string kml_document(const Mission& m, const KmlOptions& o) {
   x.close();
   x.close();
 
+  // The airspace: each limit's outline at its ceiling, extruded down to the ground (KML extrudes to
+  // the ground only: a keep-out's floor is in its description). A fence without a ceiling is drawn
+  // at the flight's highest waypoint.
+  if (!m.areas.empty()) {
+    double top = m.takeoff_height_m;
+    for (const auto& w : m.waypoints) top = std::max(top, w.height_m);
+    x.open("Style", "id=\"keep_out\"");
+    x.open("LineStyle");
+    x.leaf("color", "ff0000ff");
+    x.close();
+    x.open("PolyStyle");
+    x.leaf("color", "600000ff");
+    x.close();
+    x.close();
+    x.open("Style", "id=\"fence\"");
+    x.open("LineStyle");
+    x.leaf("color", "ff00ff00");
+    x.leaf("width", 2);
+    x.close();
+    x.open("PolyStyle");
+    x.leaf("fill", 0);
+    x.close();
+    x.close();
+    x.open("Folder");
+    x.leaf("name", "airspace");
+    for (const MissionArea& a : m.areas) {
+      const double ceiling = a.ceiling_height_m.value_or(top);
+      x.open("Placemark");
+      x.leaf("name", a.name);
+      x.leaf("description", std::string(a.inclusion ? "fence: the flight stays inside" : "keep-out") + ", " +
+                                (a.floor_height_m ? "from " + num(*a.floor_height_m, 2) + " m " : "") + "up to " +
+                                num(ceiling, 2) + " m above home" + (a.ceiling_height_m ? "" : " (drawn at the flight's top)"));
+      x.leaf("styleUrl", a.inclusion ? "#fence" : "#keep_out");
+      x.open("Polygon");
+      x.leaf("extrude", 1);
+      x.leaf("altitudeMode", mode);
+      x.open("outerBoundaryIs");
+      x.open("LinearRing");
+      std::string ring;
+      for (std::size_t i = 0; i <= a.ring.size(); ++i) {
+        const GeoPoint& g = a.ring[i % a.ring.size()];
+        if (i) ring += ' ';
+        ring += coord(g, height(GeoPoint{g.lat_deg, g.lon_deg, m.home.height_m + ceiling}, ceiling));
+      }
+      x.leaf("coordinates", ring);
+      x.close();
+      x.close();
+      x.close();
+      x.close();
+    }
+    x.close();
+  }
+
   x.open("Folder");
   x.leaf("name", "viewpoints");
   for (const auto& w : m.waypoints) {

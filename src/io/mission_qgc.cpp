@@ -104,11 +104,20 @@ json qgc_plan(const Mission& m, const QgcOptions& o) {
                   // home (QGC expects AMSL, but only draws it: items fly relative to home, frame 3).
                   {"plannedHomePosition", {m.home.lat_deg, m.home.lon_deg, m.home.height_m}},
                   {"items", l.items}};
+  // The airspace as QGroundControl's fence polygons ([lat, lon] vertices, the ring left open): the
+  // fence an inclusion, each keep-out an exclusion (QGC's polygons have no heights: mission_check
+  // says what that leaves out).
+  json polygons = json::array();
+  for (const MissionArea& a : m.areas) {
+    json ring = json::array();
+    for (const GeoPoint& g : a.ring) ring.push_back({g.lat_deg, g.lon_deg});
+    polygons.push_back({{"inclusion", a.inclusion}, {"polygon", ring}, {"version", 1}});
+  }
   return {{"fileType", "Plan"},
           {"version", 1},
           {"groundStation", "QGroundControl"},
           {"mission", mission},
-          {"geoFence", {{"circles", json::array()}, {"polygons", json::array()}, {"version", 2}}},
+          {"geoFence", {{"circles", json::array()}, {"polygons", polygons}, {"version", 2}}},
           {"rallyPoints", {{"points", json::array()}, {"version", 2}}}};
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "fcplan/core/airspace.hpp"
 #include "fcplan/core/types.hpp"
 #include "fcplan/io/mission/georeference.hpp"
 #include "fcplan/io/plan_files.hpp"
@@ -30,6 +31,7 @@ struct PlanFolder {
   std::optional<Vec3> cloud_offset_m;    // report.json: cloud.offset_m (local + offset = input frame)
   std::vector<std::string> violations;   // report.json: the limits the plan's trajectory breaks (a
                                          // rejected plan, from <out>-rejected/)
+  Airspace airspace;                     // report.json: parameters.airspace (the frame of path.csv)
 };
 
 // Reads DIR/viewpoints.csv, DIR/path.csv and, if present, DIR/report.json. Throws InputError
@@ -69,6 +71,16 @@ struct MissionWaypoint {
   int path_row = -1;               // row of path.csv (-1 for the hover above home)
 };
 
+// One limit of the plan's airspace, georeferenced: the fence (inclusion) or a keep-out (exclusion),
+// as an open ring of geodetic vertices (the first not repeated at the end) with its heights above
+// home (unset: unbounded; a keep-out box's and prism's floor and ceiling, the fence's ceiling_m).
+struct MissionArea {
+  std::string name;  // "fence", "keep_out_boxes_m[0]", "keep_out_prisms[1]"
+  bool inclusion = false;
+  std::vector<GeoPoint> ring;
+  std::optional<double> floor_height_m, ceiling_height_m;
+};
+
 struct Mission {
   Vec3 home_m = Vec3::Zero();
   GeoPoint home;
@@ -82,6 +94,8 @@ struct Mission {
   double end_distance_to_home_m = 0.0;     // from the last path point to home
   std::vector<int> viewpoints_not_on_path; // viewpoints.csv rows never visited: no photo
   std::string georeference;                // Georeference::describe()
+  std::vector<MissionArea> areas;          // the plan's airspace: the fence first, then the keep-outs
+  std::optional<double> ceiling_height_m;  // airspace.ceiling_m, above home
 };
 
 // Builds the mission from the plan. Throws InputError when the path is empty or names a viewpoint
@@ -107,7 +121,8 @@ int default_max_items(const std::string& format, Autopilot autopilot);
 
 struct MissionIssue {
   std::string code;     // "item_count", "below_home", "above_ceiling", "short_leg", "long_leg",
-                        // "gimbal_range", "no_return", "start_not_home", "viewpoint_missing"
+                        // "gimbal_range", "no_return", "start_not_home", "viewpoint_missing",
+                        // "airspace_not_in_file" (a limit the format cannot carry)
   std::string message;  // one line that names the waypoint/viewpoint and says what to do
   int path_row = -1;
   int viewpoint = -1;
