@@ -3,6 +3,8 @@
 
 #include "app.hpp"
 #include "commands.hpp"
+#include "fcplan/core/error.hpp"
+#include "fcplan/io/airspace_geojson.hpp"
 #include "fcplan/io/config_file.hpp"
 #include "fcplan/io/cloud_io.hpp"
 #include "plan_run.hpp"
@@ -13,6 +15,8 @@ namespace {
 struct PlanFlags {
   ConfigFlags config;
   std::string cloud, eval_cloud, out;
+  std::string airspace, origin, utm;  // --airspace FILE.geojson, placed with --origin or --utm
+  double heading_deg = 90.0;
   double scale = 1.0, mesh_spacing_m = 0.2;
   bool no_eval = false, no_view = false, no_trajectory = false;
 };
@@ -21,6 +25,12 @@ int run_plan(const PlanFlags& f) {
   auto threads = f.config.limit_threads();
   PlanRequest rq;
   rq.config = f.config.load();
+  if (!f.airspace.empty()) {
+    const io::Georeference georef = io::airspace_georeference(f.origin, f.utm, f.heading_deg);
+    io::merge_airspace(rq.config.airspace, io::read_airspace_geojson(f.airspace, georef), f.airspace);
+  } else if (!f.origin.empty() || !f.utm.empty()) {
+    throw InputError("--origin and --utm place an --airspace file; give --airspace FILE.geojson (export takes its own)");
+  }
 
   io::ReadOptions ro;
   ro.scale = f.scale;
@@ -57,6 +67,11 @@ void register_plan(CLI::App& app) {
   cmd->add_option("-o,--out", f->out, "Output folder (default: <cloud name>-plan in the working directory)");
   cmd->add_option("--scale", f->scale, "Multiply coordinates (0.001 for a file in millimetres)")->check(positive_number());
   cmd->add_option("--mesh-spacing", f->mesh_spacing_m, "Surface sampling spacing for meshes, metres")->check(positive_number());
+  cmd->add_option("--airspace", f->airspace, "GeoJSON keep-outs and fence (kind, floor_m, ceiling_m), added to the config's airspace")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--origin", f->origin, "With --airspace: geodetic position of the plan frame's origin, LAT,LON,ALT");
+  cmd->add_option("--heading", f->heading_deg, "With --origin: heading of +x, degrees clockwise from north (90: east)");
+  cmd->add_option("--utm", f->utm, "With --airspace: the plan's coordinates are UTM in this zone (e.g. 32N)");
   cmd->add_flag("--no-eval", f->no_eval, "Skip the coverage evaluation");
   cmd->add_flag("--no-view", f->no_view, "Do not write view.html");
   cmd->add_flag("--no-trajectory", f->no_trajectory, "Stop at the coverage path");
