@@ -197,6 +197,7 @@ PlanFolderResult write_plan_folder(const std::filesystem::path& out_dir, const S
       for (const auto& st : plan.trajectory->samples)
         view.trajectory.push_back({st.t_s, {st.position, st.pitch_rad, st.yaw_rad}, st.velocity.norm()});
     view.report = report_figures(report);
+    view.set_airspace(s.local_config.airspace, s.local_config.scene.start_m->z(), report);
     add_visibility(view, s.local_config);
     write_view_html(dir.path("view.html"), view);
   }

@@ -157,6 +157,11 @@ PlanFolderView read_plan_view(const fs::path& dir, std::string cloud_path, const
   } else {
     missing("decomposition.json (skeleton and subspaces)");
   }
+  if (!config.airspace.empty() && config.scene.start_m) {
+    Airspace local = config.airspace;  // the plan's config.yaml: the input frame
+    local.translate(-offset);
+    d.set_airspace(local, config.scene.start_m->z() - offset.z(), report);
+  }
   add_visibility(d, config);
   return out;
 }

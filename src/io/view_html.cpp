@@ -80,6 +80,8 @@ void validate(const ViewData& d) {
           "reconstruction_error_m has " + std::to_string(d.reconstruction_error_m.size()) + " entries for " +
               std::to_string(d.reconstruction.size()) + " reconstructed points; give one per point");
   require_per(d.vertex_branch, d.skeleton_vertices.size(), "vertex_branch", "skeleton vertex");
+  for (std::uint32_t i : d.airspace_only_points)
+    require_index(static_cast<int>(std::min<std::uint32_t>(i, INT32_MAX)), d.points.size(), "airspace_only_points");
   for (const auto& [a, b] : d.skeleton_edges) {
     require_index(a, d.skeleton_vertices.size(), "skeleton_edges");
     require_index(b, d.skeleton_vertices.size(), "skeleton_edges");
@@ -162,6 +164,16 @@ json trajectory_json(const ViewData& d) {
           {"yaw", yaw.to_json()}, {"speed_mps", speed.to_json()}};
 }
 
+json airspace_json(const ViewData& d) {
+  Packed only("u32"), edges("f32");
+  for (std::uint32_t i : d.airspace_only_points) only.add_i32(static_cast<int>(i));
+  for (const auto& [a, b] : d.airspace_edges) {
+    edges.add_vec(a);
+    edges.add_vec(b);
+  }
+  return {{"only_points", only.to_json()}, {"edges", edges.to_json()}};
+}
+
 // JSON that is safe inside a <script> element: '<' only occurs inside strings, where \u003c means
 // the same, so no "</script>" or "<!--" can end the element early.
 std::string script_safe(const json& j) {
@@ -183,6 +195,45 @@ void ViewData::set_camera(const CameraConfig& camera) {
   hfov_deg = camera.hfov_deg;
   vfov_deg = camera.vfov_deg;
   max_range_m = camera.max_range_m;
+}
+
+void ViewData::set_airspace(const Airspace& a, double home_z, const json& report) {
+  airspace_edges.clear();
+  airspace_only_points.clear();
+  if (a.empty()) return;
+  const Aabb cloud = points.empty() ? Aabb{Vec3::Zero(), Vec3::Zero()} : bounds_of(points);
+  const double top = a.ceiling_m ? home_z + *a.ceiling_m : cloud.max.z();
+  const auto ring_at = [&](const Ring& r, double z0, double z1) {
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) {
+      const Vec3 p(r[i][0], r[i][1], 0.0), q(r[i + 1][0], r[i + 1][1], 0.0);
+      airspace_edges.push_back({p + Vec3(0, 0, z0), q + Vec3(0, 0, z0)});
+      if (!(z1 > z0)) continue;  // a flat ring (the ceiling)
+      airspace_edges.push_back({p + Vec3(0, 0, z1), q + Vec3(0, 0, z1)});
+      airspace_edges.push_back({p + Vec3(0, 0, z0), p + Vec3(0, 0, z1)});
+    }
+  };
+  for (const auto& b : a.keep_out_boxes_m)
+    ring_at({{b[0], b[1]}, {b[3], b[1]}, {b[3], b[4]}, {b[0], b[4]}, {b[0], b[1]}}, b[2], b[5]);
+  for (const KeepOutPrism& p : a.keep_out_prisms) ring_at(p.polygon, p.floor_m, p.ceiling_m);
+  Aabb over{cloud.min - Vec3::Constant(max_range_m), cloud.max + Vec3::Constant(max_range_m)};
+  if (!a.fence_m.empty()) {
+    ring_at(a.fence_m, cloud.min.z(), top);
+    for (const auto& v : a.fence_m) {
+      over.min = over.min.cwiseMin(Vec3(v[0], v[1], top));
+      over.max = over.max.cwiseMax(Vec3(v[0], v[1], top));
+    }
+  }
+  if (a.ceiling_m)
+    ring_at({{over.min.x(), over.min.y()}, {over.max.x(), over.min.y()}, {over.max.x(), over.max.y()},
+             {over.min.x(), over.max.y()}, {over.min.x(), over.min.y()}}, top, top);
+  const json* idx = nullptr;
+  if (report.is_object() && report.contains("airspace") && report["airspace"].is_object() &&
+      report["airspace"].contains("seen_only_from_forbidden_point_indices"))
+    idx = &report["airspace"]["seen_only_from_forbidden_point_indices"];
+  if (idx && idx->is_array())
+    for (const json& i : *idx)
+      if (i.is_number_integer() && i.get<std::int64_t>() >= 0 && static_cast<std::uint64_t>(i.get<std::int64_t>()) < points.size())
+        airspace_only_points.push_back(i.get<std::uint32_t>());
 }
 
 void ViewData::set_skeleton(const Skeleton& skeleton) {
@@ -223,6 +274,7 @@ std::string view_html(const ViewData& data) {
       {"trajectory", trajectory_json(data)},
   };
   if (!data.reconstruction.empty()) j["reconstruction"] = reconstruction_json(data);
+  if (!data.airspace_edges.empty() || !data.airspace_only_points.empty()) j["airspace"] = airspace_json(data);
   std::string html;
   const std::string payload = script_safe(j);
   html.reserve(page.size() + payload.size());

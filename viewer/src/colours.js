@@ -17,6 +17,8 @@ export function subspaceColour(i) {
 export const SEEN = '#3ecf8e';
 export const UNSEEN = '#ff4d4f';
 export const NOT_YET = '#4a515c';
+export const FORBIDDEN = '#c084fc';  // seen only from forbidden space (the airspace)
+export const AIRSPACE = '#ff8a3d';   // the airspace's outlines
 export const PATH = '#d9dde3';
 export const JOINT = '#ffffff';
 export const DRONE = '#ffffff';

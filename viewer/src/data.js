@@ -45,6 +45,7 @@ export function readPlanData(doc = document) {
   const path = d.path || {};
   const tr = d.trajectory || {};
   const rec = d.reconstruction || {};
+  const air = d.airspace || {};
   return {
     title: d.title || 'fcplan plan',
     subtitle: d.subtitle || '',
@@ -54,7 +55,9 @@ export function readPlanData(doc = document) {
       positions: cloud.positions || EMPTY_F32,
       subspace: cloud.subspace || null,
       firstSeen: cloud.first_seen_s || null,
+      airspaceOnly: air.only_points || EMPTY_U32,  // seen only from forbidden space
     },
+    airspace: { edges: air.edges || EMPTY_F32 },  // the limits' outlines, pairs of ends
     skeleton: {
       vertices: sk.vertices || EMPTY_F32,
       edges: sk.edges || EMPTY_U32,

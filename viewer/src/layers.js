@@ -81,12 +81,13 @@ const CLOUD_VERTEX = /* glsl */ `
 attribute vec3 baseColor;
 // (normal: three declares it; here unoriented, zero where unknown)
 attribute float firstSeen;
+attribute float forbidden;  // 1: seen only from forbidden space (the airspace)
 uniform float uTime;      // the playhead (s)
 uniform float uTimeline;  // 1 while the playhead is before the end of the flight
 uniform float uMode;      // 0: subspace colours, 1: seen / unseen
 uniform float uSize;      // point diameter (m)
 uniform float uScale;     // drawing-buffer pixels per metre at unit depth
-uniform vec3 uSeen, uUnseen, uNotYet;
+uniform vec3 uSeen, uUnseen, uNotYet, uForbidden;
 uniform vec2 uDepth;      // view depth of the scene's near and far side
 varying vec3 vColor;
 varying float vShade;
@@ -100,7 +101,7 @@ void main() {
   float depth = clamp((-mv.z - uDepth.x) / max(1e-6, uDepth.y - uDepth.x), 0.0, 1.0);
   vShade = (0.38 + 0.62 * facing) * (1.0 - 0.35 * depth);
   bool never = firstSeen > 1e29;
-  vec3 c = uMode < 0.5 ? baseColor : (never ? uUnseen : uSeen);
+  vec3 c = uMode < 0.5 ? baseColor : (never ? (forbidden > 0.5 ? uForbidden : uUnseen) : uSeen);
   // On the timeline a point keeps its colour once a pose has seen it; before that it is grey
   // (a point no pose ever sees stays red in the seen / unseen colouring).
   if (uTimeline > 0.5 && firstSeen > uTime && !(uMode > 0.5 && never)) c = uNotYet;
@@ -137,6 +138,9 @@ export function makeCloud(cloud) {
   geo.setAttribute('position', new THREE.BufferAttribute(cloud.positions, 3));
   geo.setAttribute('baseColor', new THREE.BufferAttribute(base, 3));
   geo.setAttribute('firstSeen', new THREE.BufferAttribute(first, 1));
+  const forbidden = new Float32Array(n);
+  for (const i of cloud.airspaceOnly) if (i < n) forbidden[i] = 1;
+  geo.setAttribute('forbidden', new THREE.BufferAttribute(forbidden, 1));
   const spacing = estimateSpacing(cloud.positions);
   geo.setAttribute('normal', new THREE.BufferAttribute(estimateNormals(cloud.positions, 2.5 * spacing), 3));
   performance.mark('fcplan:normals');
@@ -147,7 +151,7 @@ export function makeCloud(cloud) {
       uTime: { value: 0 }, uTimeline: { value: 0 }, uMode: { value: 0 },
       uSize: { value: 1.25 * spacing }, uScale: { value: 500 },
       uSeen: { value: new THREE.Color(C.SEEN) }, uUnseen: { value: new THREE.Color(C.UNSEEN) },
-      uNotYet: { value: new THREE.Color(C.NOT_YET) }, uDepth: { value: new THREE.Vector2(0, 1) },
+      uNotYet: { value: new THREE.Color(C.NOT_YET) }, uForbidden: { value: new THREE.Color(C.FORBIDDEN) }, uDepth: { value: new THREE.Vector2(0, 1) },
     },
   });
   const object = new THREE.Points(geo, material);
@@ -160,6 +164,15 @@ export function makeCloud(cloud) {
     setPixelScale(s) { u.uScale.value = s; },
     setDepthRange(near, far) { u.uDepth.value.set(near, far); },
   };
+}
+
+// The airspace's keep-outs, fence and ceiling as outlines (segments from view_html.cpp).
+export function makeAirspace(airspace) {
+  const geo = new THREE.BufferGeometry();
+  geo.setAttribute('position', new THREE.BufferAttribute(airspace.edges, 3));
+  const lines = new THREE.LineSegments(geo, new THREE.LineBasicMaterial({ color: C.AIRSPACE, transparent: true, opacity: 0.85 }));
+  lines.frustumCulled = false;
+  return lines;
 }
 
 // The points reconstructed from the flight's photos, each coloured by its distance to the cloud:

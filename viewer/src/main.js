@@ -86,9 +86,10 @@ function start() {
   const trajectory = L.makeTrajectory(data.trajectory, vmax);
   const drone = L.makeDrone(data.camera, Math.max(0.15, diag / 110));
   const reconstruction = L.makeReconstruction(data.reconstruction);
+  const airspace = L.makeAirspace(data.airspace);
   const objects = {
     cloud: cloud.object, skeleton, viewpoints: viewpoints.object, path, trajectory: trajectory.object,
-    drone: drone.object, reconstruction,
+    drone: drone.object, reconstruction, airspace,
   };
   for (const o of Object.values(objects)) scene.add(o);
   scene.add(viewpoints.highlight);
@@ -210,6 +211,9 @@ function start() {
   // Shown only for a page made with `fcplan view --recon`.
   if (data.reconstruction.positions.length > 0)
     layers.push({ id: 'reconstruction', name: 'Reconstruction', count: data.reconstruction.positions.length / 3, key: C.ERROR_KEY });
+  // Shown only for a plan with an airspace.
+  if (data.airspace.edges.length > 0)
+    layers.push({ id: 'airspace', name: 'Airspace', count: data.airspace.edges.length / 6, countText: '', key: C.AIRSPACE });
   for (const Ly of layers) {
     Ly.visible = Ly.count > 0;
     objects[Ly.id].visible = Ly.visible;
@@ -226,6 +230,7 @@ function start() {
   const legend = () => P.fillLegend({
     mode: state.mode, subspaces, vmax, hasSkeleton: data.skeleton.joints.length > 0, hasTimeline: flight.known,
     hasPath: data.path.positions.length > 0, hasTrajectory: flight.count > 1,
+    hasForbidden: data.cloud.airspaceOnly.length > 0,
   });
   function setMode(mode) {
     state.mode = mode;

@@ -85,12 +85,13 @@ function swatch(colour) {
   return el('span', { class: 'sw', style: `background:${colour}` });
 }
 
-export function fillLegend({ mode, subspaces, vmax, hasSkeleton, hasTimeline, hasPath, hasTrajectory }) {
+export function fillLegend({ mode, subspaces, vmax, hasSkeleton, hasTimeline, hasPath, hasTrajectory, hasForbidden }) {
   const box = $('legend');
   box.replaceChildren();
   if (mode === 'seen') {
     box.append(el('div', { class: 'row' }, swatch(C.SEEN), 'seen by the flight'));
     box.append(el('div', { class: 'row' }, swatch(C.UNSEEN), 'never seen'));
+    if (hasForbidden) box.append(el('div', { class: 'row' }, swatch(C.FORBIDDEN), 'seen only from forbidden airspace'));
   } else if (subspaces > 0) {
     box.append(el('div', {}, `Subspaces (${subspaces})`));
     const grid = el('div', { class: 'swatches' });

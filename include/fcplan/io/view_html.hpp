@@ -60,6 +60,12 @@ struct ViewData {
   std::vector<Vec3> reconstruction;
   std::vector<double> reconstruction_error_m;
 
+  // The airspace (core/airspace.hpp): the cloud points seen only from forbidden space (report.json's
+  // airspace.seen_only_from_forbidden_point_indices, ascending), drawn in their own colour, and the
+  // limits' outlines as line segments (local frame); both empty without an airspace.
+  std::vector<std::uint32_t> airspace_only_points;
+  std::vector<std::pair<Vec3, Vec3>> airspace_edges;
+
   // The camera: the frusta's field of view; the drone's frustum reaches max_range_m.
   double hfov_deg = 75.0, vfov_deg = 55.0, max_range_m = 11.0;
 
@@ -68,6 +74,11 @@ struct ViewData {
   nlohmann::json report = nlohmann::json::object();
 
   void set_camera(const CameraConfig& camera);
+  // The outlines of `airspace` (local frame; the ceiling counted from home_z): each box's edges, each
+  // prism's rings at its floor and ceiling and its vertical edges, the fence from the cloud's lowest
+  // point up to the ceiling (or the cloud's top), the ceiling as a rectangle over the cloud and the
+  // fence; and the airspace-only points of `report` (report.json). Call after `points` is set.
+  void set_airspace(const Airspace& airspace, double home_z, const nlohmann::json& report);
   // Vertices, edges and joints of `skeleton`, with each vertex's branch taken from the branches'
   // chains (the first branch through it; joints get -1).
   void set_skeleton(const Skeleton& skeleton);
