@@ -298,7 +298,9 @@ void assign(T& field, const std::string& text, const std::string& key, const std
             std::vector<std::string>& problems) {
   T value{};
   if (!parse_value(text, value)) {
-    problems.push_back(origin + ": " + key + " must be " + type_name(field) + ", got \"" + trim(text) + "\"");
+    std::string type = type_name(field);
+    if (key == "airspace.ceiling_m") type = "a height in metres above home, or null for none";
+    problems.push_back(origin + ": " + key + " must be " + type + ", got \"" + trim(text) + "\"");
     return;
   }
   field = value;

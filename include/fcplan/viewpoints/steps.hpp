@@ -45,7 +45,8 @@ std::size_t mark_enclosed_space(VoxelMap& map, double floor_z = -std::numeric_li
 // away from the point's oriented skeleton point. False when the point has no owner.
 bool sampling_ray(const std::vector<Vec3>& points, const RayOwners& owners, std::uint32_t i, Vec3& direction);
 
-// With an airspace (config.airspace set): marks the voxels it forbids in map.airspace and in
+// With a limit within the flight's reach (build_volumetric_map then gives map.airspace the map's
+// lattice, its grown faces closed): marks the voxels the airspace forbids in map.airspace and in
 // map.inflated (geometry/airspace_voxels.hpp), then, as internal, the free voxels the start cannot
 // reach through free space (pockets the limits close off). Returns the voxels marked internal.
 std::size_t mark_airspace_limits(VoxelMap& map, const ViewpointStageConfig& config);

@@ -18,9 +18,9 @@ struct VoxelMap {
   VoxelGrid inflated;  // 1 where a drone centre would come closer than drone radius (+ margin)
   VoxelGrid internal;  // 1 inside the structure (between the skeleton and the surface), and in
                        // free pockets the outside cannot reach (mark_enclosed_space), or, with an
-                       // airspace, the start cannot reach (mark_cut_off_space)
-  VoxelGrid airspace;  // with an airspace: 1 where it forbids a drone centre (mark_airspace), also
-                       // set in `inflated`; empty without one
+                       // airspace, the start cannot reach (mark_airspace_limits)
+  VoxelGrid airspace;  // with a limit within the flight's reach: 1 where the airspace forbids a
+                       // drone centre (mark_airspace_limits), also set in `inflated`; else empty
   // Whether a drone centred at p is safe (not inflated, not internal, above the ground if any).
   bool is_free(const Vec3& p) const { return inflated.at(p) == 0 && internal.at(p) == 0; }
 };
