@@ -207,16 +207,19 @@ SafetyModel::SafetyModel(const VoxelMap& map, const SurfaceUnits& units, const s
                       config.scene.flight_floor_m() + 0.5 * *config.scene.map_resolution_m)),
       clearance_m_(*config.viewpoints.min_clearance_m),
       inflation_m_(config.scene.drone_radius_m + config.viewpoints.safe_margin_m),
-      airspace_(map.airspace.size() > 0 ? &map.airspace : nullptr) {}
+      airspace_(map.airspace.size() > 0 ? &map.airspace : nullptr),
+      limits_(config.airspace),
+      home_z_(config.scene.start_m.value_or(Vec3::Zero()).z()) {}
 
 SafetyModel::Verdict SafetyModel::check(const Vec3& p) const {
   if (has_ground_ && p.z() < min_z_) return Verdict::kBelowGround;
   if (map_.internal.at(p) != 0) return Verdict::kInternal;
   if (airspace_) {
     // The airspace's voxels are in `inflated` too: a forbidden pose is kAirspace unless the cloud
-    // alone would refuse it.
+    // alone would refuse it. Outside the map (beyond a face with no limit near it, or past a closed
+    // one) the limits are measured exactly.
     const Index3 v = airspace_->index_of(p);
-    if (!airspace_->inside(v) || airspace_->get(v) != 0)
+    if (airspace_->inside(v) ? airspace_->get(v) != 0 : airspace_margin_m(limits_, p, home_z_) < inflation_m_)
       return units_.any_point_within(points_, p, std::max(clearance_m_, inflation_m_)) ? Verdict::kTooClose
                                                                                        : Verdict::kAirspace;
   }

@@ -57,7 +57,8 @@ class SafetyModel {
  public:
   SafetyModel(const VoxelMap& map, const SurfaceUnits& units, const std::vector<Vec3>& points,
               const ViewpointStageConfig& config);
-  // kAirspace: the pose would be safe but for the airspace (outside the map, or in a voxel it forbids).
+  // kAirspace: the pose would be safe but for the airspace (in a voxel map.airspace forbids, or,
+  // outside the map, within the inflation of a limit).
   enum class Verdict { kSafe, kInternal, kTooClose, kBelowGround, kAirspace };
   Verdict check(const Vec3& p) const;
   bool safe(const Vec3& p) const { return check(p) == Verdict::kSafe; }
@@ -70,7 +71,9 @@ class SafetyModel {
   double min_z_;
   double clearance_m_;
   double inflation_m_;
-  const VoxelGrid* airspace_;  // null without an airspace
+  const VoxelGrid* airspace_;  // null without a limit within the flight's reach
+  Airspace limits_;  // a copy: the limits outside the map
+  double home_z_;
 };
 
 // ---- candidates (eq. 3) ------------------------------------------------------------------------
