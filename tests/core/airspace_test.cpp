@@ -75,7 +75,7 @@ TEST(Airspace, OutsideMarginIsTheDistanceToTheVolume) {
     for (double y = 0.0; y <= 2.0; y += 0.02)
       if (ring_contains(r, x, y))
         for (double z : {0.0, 2.0}) surface.emplace_back(x, y, z);
-  for (const Vec3 p : {Vec3(4, 1, 1), Vec3(-1, -1, 3), Vec3(1.2, 0.8, 3.5), Vec3(2.5, 2.5, -1)}) {
+  for (const Vec3& p : {Vec3(4, 1, 1), Vec3(-1, -1, 3), Vec3(1.2, 0.8, 3.5), Vec3(2.5, 2.5, -1)}) {
     double best = 1e9;
     for (const Vec3& s : surface) best = std::min(best, (s - p).norm());
     EXPECT_NEAR(airspace_margin_m(a, p, 0.0), best, 0.03) << p.transpose();
