@@ -78,8 +78,9 @@ TEST(CoverageShortfall, APlanUnderItsTargetReportsIt) {
   const ScenePlan buried = plan_scene(cloud, config, options);
   ASSERT_TRUE(buried.shortfall) << *buried.metrics->viewpoint_coverage;
   EXPECT_LT(buried.shortfall->coverage_pct, 98.5);
-  EXPECT_NEAR(buried.shortfall->internal_share + buried.shortfall->gimbal_share + buried.shortfall->occluded_share, 1.0,
-              1e-12);
+  EXPECT_NEAR(buried.shortfall->internal_share + buried.shortfall->gimbal_share + buried.shortfall->occluded_share +
+                  buried.shortfall->airspace_share,
+              1.0, 1e-12);
   EXPECT_TRUE(has(buried.shortfall->text(), "below its target 99.5 %")) << buried.shortfall->text();
   EXPECT_TRUE(has(buried.shortfall->fixes.front(), "scene.has_ground: false")) << buried.shortfall->text();
 }

@@ -20,7 +20,7 @@ struct CoverageShortfall {
   double coverage_pct = 0.0;  // viewpoint coverage: the metric's when evaluated, else the stage's share
   double target_pct = 0.0;    // viewpoints.coverage_target
   // The surface units no viewpoint sees, by the viewpoint stage's reason, as shares of them.
-  double occluded_share = 0.0, gimbal_share = 0.0, internal_share = 0.0;
+  double occluded_share = 0.0, gimbal_share = 0.0, internal_share = 0.0, airspace_share = 0.0;
   std::vector<std::string> fixes;  // the likeliest first, each naming the setting and its value now
   std::string text() const;        // one line for a warning
 };

@@ -50,13 +50,21 @@ std::size_t mark_enclosed_space(VoxelMap& map, double floor_z = -std::numeric_li
 // away from the point's oriented skeleton point. False when the point has no owner.
 bool sampling_ray(const std::vector<Vec3>& points, const RayOwners& owners, std::uint32_t i, Vec3& direction);
 
+// With a limit within the flight's reach (build_volumetric_map then gives map.airspace the map's
+// lattice, its grown faces closed): marks the voxels the airspace forbids in map.airspace and in
+// map.inflated (geometry/airspace_voxels.hpp), then, as internal, the free voxels the start cannot
+// reach through free space (pockets the limits close off). Returns the voxels marked internal.
+std::size_t mark_airspace_limits(VoxelMap& map, const ViewpointStageConfig& config);
+
 // ---- safety of a viewpoint position ------------------------------------------------------------
 
 class SafetyModel {
  public:
   SafetyModel(const VoxelMap& map, const SurfaceUnits& units, const std::vector<Vec3>& points,
               const ViewpointStageConfig& config);
-  enum class Verdict { kSafe, kInternal, kTooClose, kBelowGround };
+  // kAirspace: the pose would be safe but for the airspace (in a voxel map.airspace forbids, or,
+  // outside the map, within the inflation of a limit).
+  enum class Verdict { kSafe, kInternal, kTooClose, kBelowGround, kAirspace };
   Verdict check(const Vec3& p) const;
   bool safe(const Vec3& p) const { return check(p) == Verdict::kSafe; }
 
@@ -67,6 +75,10 @@ class SafetyModel {
   bool has_ground_;
   double min_z_;
   double clearance_m_;
+  double inflation_m_;
+  const VoxelGrid* airspace_;  // null without a limit within the flight's reach
+  Airspace limits_;  // a copy: the limits outside the map
+  double home_z_;
 };
 
 // ---- candidates (eq. 3) ------------------------------------------------------------------------
@@ -90,7 +102,8 @@ std::vector<std::uint32_t> seed_units(const SurfaceUnits& units, const std::vect
                                       int spacing);
 
 // Why a surface unit has no viewpoint that sees it.
-enum class UnseenReason : std::uint8_t { kNone, kOccluded, kGimbal, kInternal };
+// kAirspace: a pose the airspace forbids (SafetyModel's kAirspace) would see it, no allowed one does.
+enum class UnseenReason : std::uint8_t { kNone, kOccluded, kGimbal, kInternal, kAirspace };
 
 // ---- V-C: iterative updates of viewpoint pose ---------------------------------------------------
 

@@ -30,7 +30,8 @@ int default_max_items(const std::string& format, Autopilot autopilot);
 
 struct MissionIssue {
   std::string code;     // "item_count", "split", "below_home", "above_ceiling", "short_leg", "long_leg",
-                        // "gimbal_range", "no_return", "start_not_home", "viewpoint_missing", "leg_clearance"
+                        // "gimbal_range", "no_return", "start_not_home", "viewpoint_missing", "leg_clearance",
+                        // "airspace_not_in_file" (a limit the format cannot carry)
   std::string message;  // one line that names the waypoint/viewpoint and says what to do
   int path_row = -1;
   int viewpoint = -1;

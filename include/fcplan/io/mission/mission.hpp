@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "fcplan/core/airspace.hpp"
 #include "fcplan/core/types.hpp"
 #include "fcplan/io/mission/georeference.hpp"
 #include "fcplan/io/plan_files.hpp"
@@ -47,6 +48,7 @@ struct PlanFolder {
   std::string input_cloud;               // report.json: input.cloud (the file), else input.path
   std::vector<std::string> violations;   // report.json: the limits the plan's trajectory breaks (a
                                          // rejected plan, from <out>-rejected/)
+  Airspace airspace;                     // report.json: parameters.airspace (the frame of path.csv)
 };
 
 // Reads DIR/viewpoints.csv, DIR/path.csv and, if present, DIR/report.json, trajectory_pieces.json
@@ -107,6 +109,16 @@ struct FollowFigures {
   bool clearance_checked = false;  // legs were checked against the cloud (and the map)
 };
 
+// One limit of the plan's airspace, georeferenced: the fence (inclusion) or a keep-out (exclusion),
+// as an open ring of geodetic vertices (the first not repeated at the end) with its heights above
+// home (unset: unbounded; a keep-out box's and prism's floor and ceiling, the fence's ceiling_m).
+struct MissionArea {
+  std::string name;  // "fence", "keep_out_boxes_m[0]", "keep_out_prisms[1]"
+  bool inclusion = false;
+  std::vector<GeoPoint> ring;
+  std::optional<double> floor_height_m, ceiling_height_m;
+};
+
 struct Mission {
   FlightMode mode = FlightMode::path;
   Vec3 home_m = Vec3::Zero();
@@ -131,6 +143,8 @@ struct Mission {
   // Where the takeoff climb ends: the start right above home, or home + takeoff_height_m.
   GeoPoint takeoff_top;
   Vec3 takeoff_top_m = Vec3::Zero();
+  std::vector<MissionArea> areas;          // the plan's airspace: the fence first, then the keep-outs
+  std::optional<double> ceiling_height_m;  // airspace.ceiling_m, above home
 };
 
 // The stop-and-go mission of path.csv. Throws InputError when the path is empty or names a
