@@ -63,6 +63,7 @@ nlohmann::json to_json(const eval::CaptureMetrics& m) {
           {"median_incidence_deg", or_null(m.median_incidence_deg)},
           {"incidence_over_60_percent", or_null(m.incidence_over_60)},
           {"gsd_mm_per_px", gsd},
+          {"points_evaluated", m.points_evaluated},
           {"time_ms", m.time_ms}};
 }
 

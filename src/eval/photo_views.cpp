@@ -180,14 +180,21 @@ CaptureMetrics capture_metrics(const std::vector<Vec3>& cloud, const std::vector
                        " s, before the previous photo's; sort the photos by time");
     kept.push_back(photos[i]);
   }
-  const CoverageModel model(cloud, config.camera, *config.eval.voxel_m);
-  const KdTree tree(cloud);
+  const std::size_t stride = views_out ? 1 : (cloud.size() + kMaxCapturePoints - 1) / kMaxCapturePoints;
+  std::vector<Vec3> sample;
+  if (stride > 1)
+    for (std::size_t i = 0; i < cloud.size(); i += stride) sample.push_back(cloud[i]);
+  const std::vector<Vec3>& points = stride > 1 ? sample : cloud;
+  const CoverageModel model(points, config.camera, *config.eval.voxel_m);
+  const KdTree tree(points);
   const std::vector<Vec3> normals = pca_normals(tree, kNormalNeighbours);
   std::vector<Pose> poses;
   poses.reserve(kept.size());
   for (const TimedPose& p : kept) poses.push_back(p.pose);
   PhotoViews views = photo_views(model, poses, normals);
   CaptureMetrics c = summarise(views, kept, config);
+  c.points = cloud.size();
+  c.points_evaluated = points.size();
   if (views_out) *views_out = std::move(views);
   c.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return c;

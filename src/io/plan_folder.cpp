@@ -71,6 +71,7 @@ json capture_json(const Plan& plan, const std::optional<eval::CaptureMetrics>& m
             {"short_overlaps", ps.short_overlaps}, {"min_overlap", ps.min_overlap}};
   if (!metrics) return c;
   const eval::CaptureMetrics& m = *metrics;
+  c["points_evaluated"] = m.points_evaluated;  // fewer than the cloud's past eval::kMaxCapturePoints
   c["photos_per_s"] = m.duration_s > 0.0 ? json(static_cast<double>(m.photos) / m.duration_s) : json(nullptr);
   c["max_photos_in_1_s"] = m.max_photos_per_s;
   c["seen_from_at_least_percent"] = {{"1", m.seen_1}, {"2", m.seen_2}, {"3", m.seen_3}};

@@ -59,10 +59,19 @@ struct CaptureMetrics {
     std::optional<double> worse_than_target;  // percent of seen points
   };
   std::optional<Gsd> gsd;
+  std::size_t points = 0;            // of the evaluation cloud
+  std::size_t points_evaluated = 0;  // the figures' sample of them (every point up to kMaxCapturePoints)
   double time_ms = 0.0;
 };
 
-// Throws InputError for an empty cloud or photo times that decrease.
+// Past this many points the capture figures are those of an even sample of the cloud (every k-th
+// point): their per-point views (eight directions each) would take ~100 bytes a point, half a
+// gigabyte and half a minute on the 5-million-point MBS, for shares that a million points already
+// give to a tenth of a percent.
+inline constexpr std::size_t kMaxCapturePoints = 1000000;
+
+// Throws InputError for an empty cloud or photo times that decrease. With `views` asked for, every
+// point is evaluated.
 CaptureMetrics capture_metrics(const std::vector<Vec3>& cloud, const std::vector<TimedPose>& photos,
                                const EvalStageConfig& config, PhotoViews* views = nullptr);
 
