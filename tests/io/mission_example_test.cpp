@@ -124,7 +124,7 @@ int run(const std::string& args) {
 
 TEST(MissionExample, CommittedFilesLoad) {
   const fs::path dir = example_dir();
-  for (const char* f : {"viewpoints.csv", "path.csv", "report.json", "trajectory_pieces.json", "mission.plan",
+  for (const char* f : {"viewpoints.csv", "path.csv", "report.json", "trajectory_pieces.json", "photos.csv", "mission.plan",
                         "mission.kmz", "mission.kml", "mission_check.json", "setpoints.csv", "ardupilot/mission.plan",
                         "path/mission.plan"})
     ASSERT_TRUE(fs::exists(dir / f)) << "docs/examples/demo-tower/" << f << " is missing (scripts/make_examples.sh)";
@@ -161,7 +161,7 @@ TEST(MissionExample, ReExportGivesTheCommittedStructure) {
   const fs::path src = example_dir();
   if (!fs::exists(src / "path.csv")) GTEST_FAIL() << "docs/examples/demo-tower is missing (scripts/make_examples.sh)";
   const fs::path dir = test::temp_dir("mission-example");
-  for (const char* f : {"viewpoints.csv", "path.csv", "report.json", "trajectory_pieces.json"}) fs::copy_file(src / f, dir / f);
+  for (const char* f : {"viewpoints.csv", "path.csv", "report.json", "trajectory_pieces.json", "photos.csv"}) fs::copy_file(src / f, dir / f);
   const std::string origin = " --origin 47.3977,8.5456,488";
   ASSERT_EQ(run(dir.string() + origin + " --format all"), 0);
   fs::create_directories(dir / "ardupilot");
