@@ -2,6 +2,8 @@
 // in the order of those reasons' shares; a plan that reaches its target says nothing.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "fcplan/pipeline/coverage_shortfall.hpp"
 #include "fcplan/pipeline/plan_scene.hpp"
 #include "fcplan/scenes/synthetic.hpp"
@@ -53,29 +55,37 @@ TEST(CoverageShortfall, SharesAndFixesFollowTheReasons) {
   EXPECT_TRUE(has(t2->fixes[1], "min_clearance_m"));
 }
 
-// The demo's tower reaches its target (as `fcplan demo` plans it) and says nothing; with the
-// ground raised to its top, it is all under the ground, where no viewpoint may be, and the plan
-// says so.
-TEST(CoverageShortfall, APlanUnderItsTargetReportsIt) {
-  const scenes::SyntheticScene scene = scenes::tower();
+// A synthetic scene planned as `fcplan demo` plans it (its start and ground), without a trajectory;
+// `adjust` changes the config first.
+ScenePlan plan_demo_scene(const scenes::SyntheticScene& scene, const std::function<void(PlannerConfig&)>& adjust = {}) {
   SurfaceCloud cloud;
   cloud.points = scene.points;
   PlannerConfig config;
   config.scene.start_m = scene.start_m;
   config.scene.has_ground = scene.has_ground;
   config.scene.ground_z_m = scene.ground_z_m;
+  if (adjust) adjust(config);
   SceneOptions options;
   options.trajectory = false;
-  const ScenePlan fine = plan_scene(cloud, config, options);
+  return plan_scene(cloud, config, options);
+}
+
+// The demo's tower reaches its target (as `fcplan demo` plans it) and says nothing; with the
+// ground raised to its top, it is all under the ground, where no viewpoint may be, and the plan
+// says so.
+TEST(CoverageShortfall, APlanUnderItsTargetReportsIt) {
+  const scenes::SyntheticScene scene = scenes::tower();
+  const ScenePlan fine = plan_demo_scene(scene);
   ASSERT_TRUE(fine.metrics && fine.metrics->viewpoint_coverage);
   EXPECT_GT(*fine.metrics->viewpoint_coverage, 98.5);
   EXPECT_FALSE(fine.shortfall) << fine.shortfall->text();
 
-  const Aabb box = bounds_of(cloud.points);
-  config.scene.has_ground = true;
-  config.scene.ground_z_m = box.max.z() - 1.0;
-  config.scene.start_m = Vec3(scene.start_m.x(), scene.start_m.y(), box.max.z() + 2.0);
-  const ScenePlan buried = plan_scene(cloud, config, options);
+  const Aabb box = bounds_of(scene.points);
+  const ScenePlan buried = plan_demo_scene(scene, [&](PlannerConfig& config) {
+    config.scene.has_ground = true;
+    config.scene.ground_z_m = box.max.z() - 1.0;
+    config.scene.start_m = Vec3(scene.start_m.x(), scene.start_m.y(), box.max.z() + 2.0);
+  });
   ASSERT_TRUE(buried.shortfall) << *buried.metrics->viewpoint_coverage;
   EXPECT_LT(buried.shortfall->coverage_pct, 98.5);
   EXPECT_NEAR(buried.shortfall->internal_share + buried.shortfall->gimbal_share + buried.shortfall->occluded_share +
@@ -83,19 +93,6 @@ TEST(CoverageShortfall, APlanUnderItsTargetReportsIt) {
               1.0, 1e-12);
   EXPECT_TRUE(has(buried.shortfall->text(), "below its target 99.5 %")) << buried.shortfall->text();
   EXPECT_TRUE(has(buried.shortfall->fixes.front(), "scene.has_ground: false")) << buried.shortfall->text();
-}
-
-// The users' structures of `fcplan demo --scene`, planned as the demo plans them.
-ScenePlan plan_demo_scene(const scenes::SyntheticScene& scene) {
-  SurfaceCloud cloud;
-  cloud.points = scene.points;
-  PlannerConfig config;
-  config.scene.start_m = scene.start_m;
-  config.scene.has_ground = scene.has_ground;
-  config.scene.ground_z_m = scene.ground_z_m;
-  SceneOptions options;
-  options.trajectory = false;
-  return plan_scene(cloud, config, options);
 }
 
 // A truss of thin members is covered to its target; nothing to warn about.
