@@ -17,6 +17,7 @@
 #include "fcplan/core/error.hpp"
 #include "fcplan/pipeline/plan_scene.hpp"
 #include "fcplan/io/cloud_io.hpp"
+#include "fcplan/io/plan_folder.hpp"
 #include "fcplan/io/plan_files.hpp"
 
 namespace fcplan::app {
@@ -49,22 +50,9 @@ nlohmann::json to_json(const eval::Metrics& m) {
 }
 
 nlohmann::json to_json(const eval::CaptureMetrics& m) {
-  nlohmann::json gsd = nullptr;
-  if (m.gsd)
-    gsd = {{"median", m.gsd->median}, {"p95", m.gsd->p95}, {"max", m.gsd->max}, {"target", or_null(m.gsd->target)},
-           {"worse_than_target_percent", or_null(m.gsd->worse_than_target)}};
-  return {{"photos", m.photos},
-          {"max_photos_in_1_s", m.max_photos_per_s},
-          {"seen_from_at_least_percent", {{"1", m.seen_1}, {"2", m.seen_2}, {"3", m.seen_3}}},
-          {"min_views", m.min_views},
-          {"min_triangulation_deg", m.min_triangulation_deg},
-          {"covered_percent", m.covered},
-          {"median_spread_deg", or_null(m.median_spread_deg)},
-          {"median_incidence_deg", or_null(m.median_incidence_deg)},
-          {"incidence_over_60_percent", or_null(m.incidence_over_60)},
-          {"gsd_mm_per_px", gsd},
-          {"points_evaluated", m.points_evaluated},
-          {"time_ms", m.time_ms}};
+  nlohmann::json j = io::capture_metrics_json(m);
+  j["time_ms"] = m.time_ms;
+  return j;
 }
 
 void print_human(const eval::CaptureMetrics& m) {

@@ -63,29 +63,36 @@ json planning_json(const PlanningResult& pr, const PlanningConfig& config) {
             {"length_before_refine_m", st.length_before_refine_m}}}};
 }
 
+}  // namespace
+
+json capture_metrics_json(const eval::CaptureMetrics& m) {
+  json c = {{"photos", m.photos},
+            {"points_evaluated", m.points_evaluated},  // fewer than the cloud's past eval::kMaxCapturePoints
+            {"photos_per_s", m.duration_s > 0.0 ? json(static_cast<double>(m.photos) / m.duration_s) : json(nullptr)},
+            {"max_photos_in_1_s", m.max_photos_per_s},
+            {"seen_from_at_least_percent", {{"1", m.seen_1}, {"2", m.seen_2}, {"3", m.seen_3}}},
+            {"min_views", m.min_views},
+            {"min_triangulation_deg", m.min_triangulation_deg},
+            {"covered_percent", m.covered},
+            {"median_spread_deg", opt(m.median_spread_deg)},
+            {"median_incidence_deg", opt(m.median_incidence_deg)},
+            {"incidence_over_60_percent", opt(m.incidence_over_60)},
+            {"gsd_mm_per_px", nullptr}};
+  if (m.gsd)
+    c["gsd_mm_per_px"] = {{"median", m.gsd->median}, {"p95", m.gsd->p95}, {"max", m.gsd->max},
+                          {"target", opt(m.gsd->target)}, {"worse_than_target_percent", opt(m.gsd->worse_than_target)}};
+  return c;
+}
+
+namespace {
+
 // report.json "capture": the schedule's counts and the photos' figures on the evaluation cloud.
 json capture_json(const Plan& plan, const std::optional<eval::CaptureMetrics>& metrics) {
   if (!plan.photos) return nullptr;
   const PhotoSchedule& ps = *plan.photos;
-  json c = {{"photos", ps.photos.size()}, {"at_viewpoints", ps.at_viewpoints}, {"between_viewpoints", ps.between},
-            {"short_overlaps", ps.short_overlaps}, {"min_overlap", ps.min_overlap}};
-  if (!metrics) return c;
-  const eval::CaptureMetrics& m = *metrics;
-  c["points_evaluated"] = m.points_evaluated;  // fewer than the cloud's past eval::kMaxCapturePoints
-  c["photos_per_s"] = m.duration_s > 0.0 ? json(static_cast<double>(m.photos) / m.duration_s) : json(nullptr);
-  c["max_photos_in_1_s"] = m.max_photos_per_s;
-  c["seen_from_at_least_percent"] = {{"1", m.seen_1}, {"2", m.seen_2}, {"3", m.seen_3}};
-  c["min_views"] = m.min_views;
-  c["min_triangulation_deg"] = m.min_triangulation_deg;
-  c["covered_percent"] = m.covered;
-  c["median_spread_deg"] = opt(m.median_spread_deg);
-  c["median_incidence_deg"] = opt(m.median_incidence_deg);
-  c["incidence_over_60_percent"] = opt(m.incidence_over_60);
-  if (m.gsd)
-    c["gsd_mm_per_px"] = {{"median", m.gsd->median}, {"p95", m.gsd->p95}, {"max", m.gsd->max},
-                          {"target", opt(m.gsd->target)}, {"worse_than_target_percent", opt(m.gsd->worse_than_target)}};
-  else
-    c["gsd_mm_per_px"] = nullptr;
+  json c = metrics ? capture_metrics_json(*metrics) : json::object();
+  c.update({{"photos", ps.photos.size()}, {"at_viewpoints", ps.at_viewpoints}, {"between_viewpoints", ps.between},
+            {"short_overlaps", ps.short_overlaps}, {"min_overlap", ps.min_overlap}});
   return c;
 }
 

@@ -28,6 +28,10 @@ struct PlanSource {
 // report.json: inputs, the parameters used, derived values, counts, stage timings, metrics.
 nlohmann::json plan_report(const ScenePlan& plan, std::size_t points, const PlanSource& source);
 
+// The capture figures of a set of photos (report.json `capture`, less the schedule's counts), for
+// `fcplan eval --photos` to print the same keys.
+nlohmann::json capture_metrics_json(const eval::CaptureMetrics& metrics);
+
 struct PlanFolderOptions {
   bool view = true;                          // write view.html
   std::vector<std::filesystem::path> inputs;  // files the run read (never inside the folder replaced)
