@@ -66,17 +66,23 @@ std::size_t mark_airspace(VoxelGrid& grid, const Airspace& a, double home_z, dou
 }
 
 std::size_t close_faces(VoxelGrid& grid, const std::array<std::array<bool, 2>, 3>& faces) {
+  // Layer by layer, not voxel by voxel: a grown map holds tens of millions of voxels and its faces
+  // a few hundred thousand.
   const Index3 d = grid.dims();
   std::size_t marked = 0;
-  for (std::size_t k = 0; k < grid.size(); ++k) {
-    const Index3 v = grid.unlinear(k);
-    bool outer = false;
-    for (int axis = 0; axis < 3; ++axis)
-      outer = outer || (faces[axis][0] && v[axis] == 0) || (faces[axis][1] && v[axis] == d[axis] - 1);
-    if (!outer) continue;
-    marked += grid.data()[k] == 0;
-    grid.data()[k] = 1;
-  }
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      if (!faces[axis][side] || d[axis] == 0) continue;
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      Index3 v;
+      v[axis] = side == 0 ? 0 : d[axis] - 1;
+      for (v[b] = 0; v[b] < d[b]; ++v[b])
+        for (v[a] = 0; v[a] < d[a]; ++v[a]) {
+          std::uint8_t& cell = grid.data()[grid.linear(v)];
+          marked += cell == 0;
+          cell = 1;
+        }
+    }
   return marked;
 }
 

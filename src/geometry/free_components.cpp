@@ -1,27 +1,42 @@
 #include "fcplan/geometry/free_components.hpp"
 
+#include <cstring>
+
 #include "fcplan/core/disjoint_sets.hpp"
 
 namespace fcplan {
 
 FreeComponents free_components(const VoxelGrid& blocked, const VoxelGrid* also) {
   const Index3 d = blocked.dims();
-  const auto& b = blocked.data();
+  const std::uint8_t* b = blocked.data().data();
   const std::uint8_t* a = also ? also->data().data() : nullptr;
-  const auto is_free = [&](std::size_t k) { return b[k] == 0 && (!a || a[k] == 0); };
   const auto dy = static_cast<std::size_t>(d.y());
   const std::size_t rows = dy * static_cast<std::size_t>(d.z());
+  // Eight voxels at a time: a map is mostly long free runs, and a grown one (issue 21's limits) long
+  // blocked ones too, so the runs cost words, not voxels. Word k's byte j is free when it is 0.
+  const auto word = [&](std::size_t k) {
+    std::uint64_t w, v = 0;
+    std::memcpy(&w, b + k, 8);
+    if (a) std::memcpy(&v, a + k, 8);
+    return w | v;
+  };
+  const auto is_free = [&](std::size_t k) { return b[k] == 0 && (!a || a[k] == 0); };
+  constexpr std::uint64_t kLow = 0x0101010101010101ULL, kHigh = 0x8080808080808080ULL;
+  const auto has_free_byte = [&](std::uint64_t w) { return ((w - kLow) & ~w & kHigh) != 0; };
+  const int nx = d.x();
   FreeComponents out;
   out.row_first.assign(rows + 1, 0);
   for (std::size_t row = 0; row < rows; ++row) {
     out.row_first[row] = out.runs.size();
     const std::size_t base = out.row_base(row, d);
     int x = 0;
-    while (x < d.x()) {
-      while (x < d.x() && !is_free(base + x)) ++x;
-      if (x == d.x()) break;
+    while (x < nx) {
+      while (x + 8 <= nx && !has_free_byte(word(base + x))) x += 8;
+      while (x < nx && !is_free(base + x)) ++x;
+      if (x == nx) break;
       const int x0 = x;
-      while (x < d.x() && is_free(base + x)) ++x;
+      while (x + 8 <= nx && word(base + x) == 0) x += 8;
+      while (x < nx && is_free(base + x)) ++x;
       out.runs.push_back({x0, x});
     }
   }

@@ -67,7 +67,7 @@ VoxelGrid VoxelGrid::inflated(double radius_m) const {
     const long nx = dims_.x(), ny = dims_.y(), nz = dims_.z();
     const long strides[3] = {1, nx, nx * ny}, extents[3] = {nx, ny, nz};
     const long n = static_cast<long>(data_.size());
-    std::vector<std::uint8_t> a(data_.size()), b(data_.size());
+    LargeVector<std::uint8_t> a(data_.size()), b(data_.size());  // fresh pages fault slowly: docs in large_buffer.hpp
     for (long k = 0; k < n; ++k) a[k] = data_[k] != 0;
     for (int axis = 0; axis < 3; ++axis) {
       // The array as blocks of `extent` lines of `s` voxels along the axis: within a block, a line

@@ -19,11 +19,15 @@ VoxelGrid coarse_lattice(const VoxelGrid& fine, const VoxelGrid* also) {
   const Index3& d = fine.dims();
   const Vec3 far = fine.origin() + d.cast<double>() * fine.resolution();
   VoxelGrid coarse(Aabb{fine.origin(), far}, 2.0 * fine.resolution(), 0.0);
+  const std::uint8_t* f = fine.data().data();
+  const std::uint8_t* a = also ? also->data().data() : nullptr;
+  // Row by row into the coarse row below it: the loop has no bounds checks, and it costs a grown
+  // map (issue 21's limits, tens of millions of voxels) a pass over memory, not an index per voxel.
   for (int z = 0; z < d.z(); ++z)
     for (int y = 0; y < d.y(); ++y) {
       const std::size_t row = fine.linear({0, y, z});
-      for (int x = 0; x < d.x(); ++x)
-        if (fine.data()[row + x] != 0 || (also && also->data()[row + x] != 0)) coarse.set({x / 2, y / 2, z / 2}, 1);
+      std::uint8_t* c = coarse.data().data() + coarse.linear({0, y / 2, z / 2});
+      for (int x = 0; x < d.x(); ++x) c[x / 2] |= static_cast<std::uint8_t>((f[row + x] | (a ? a[row + x] : 0)) != 0);
     }
   return coarse;
 }
