@@ -244,6 +244,8 @@ PlanFolderResult write_plan_folder(const std::filesystem::path& out_dir, const S
     if (plan.trajectory)
       for (const auto& st : plan.trajectory->samples)
         view.trajectory.push_back({st.t_s, {st.position, st.pitch_rad, st.yaw_rad}, st.velocity.norm()});
+    if (plan.photos)
+      for (const Photo& p : plan.photos->photos) view.photos.push_back({p.t_s, p.pose});
     view.report = report_figures(report);
     view.set_airspace(s.local_config.airspace, s.local_config.scene.start_m->z(), report);
     add_visibility(view, s.local_config);

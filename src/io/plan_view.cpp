@@ -6,6 +6,7 @@
 #include "fcplan/core/error.hpp"
 #include "fcplan/eval/coverage_model.hpp"
 #include "fcplan/eval/evaluate.hpp"
+#include "fcplan/eval/photo_views.hpp"
 #include "fcplan/geometry/kdtree.hpp"
 #include "fcplan/pipeline/scene_defaults.hpp"
 #include "fcplan/io/cloud_io.hpp"
@@ -26,9 +27,16 @@ void add_visibility(ViewData& data, const PlannerConfig& config_in) {
     for (const auto& s : data.trajectory) poses.push_back({s.t_s, s.pose});
     data.first_seen_s = eval::first_seen_times(data.points, poses, config);
   }
-  if (!data.viewpoints.empty()) {
-    const eval::CoverageModel model(data.points, config.camera, *config.eval.voxel_m);
-    for (auto& v : data.viewpoints) v.seen_points = static_cast<int>(model.visible_from(v.pose).size());
+  if (data.viewpoints.empty() && data.photos.empty()) return;
+  const eval::CoverageModel model(data.points, config.camera, *config.eval.voxel_m);
+  for (auto& v : data.viewpoints) v.seen_points = static_cast<int>(model.visible_from(v.pose).size());
+  // Past kMaxCapturePoints the per-point views would cost ~100 bytes a point (eval/photo_views.hpp):
+  // the page then has no photo colouring, and says so.
+  if (!data.photos.empty() && data.points.size() <= eval::kMaxCapturePoints) {
+    std::vector<Pose> poses;
+    poses.reserve(data.photos.size());
+    for (const TimedPose& p : data.photos) poses.push_back(p.pose);
+    data.photo_views = eval::photo_views(model, poses, {}).count;
   }
 }
 
@@ -161,6 +169,15 @@ PlanFolderView read_plan_view(const fs::path& dir, std::string cloud_path, const
     }
   } else {
     missing("trajectory.csv");
+  }
+  if (fs::exists(dir / "photos.csv")) {
+    for (const PhotoRow& r : read_photos_csv((dir / "photos.csv").string())) {
+      Pose p = r.pose;
+      p.position -= offset;
+      d.photos.push_back({r.t_s, p});
+    }
+  } else {
+    missing("photos.csv");
   }
   if (fs::exists(dir / "decomposition.json")) {
     const DecompositionFile dec = read_decomposition_json(dir / "decomposition.json");

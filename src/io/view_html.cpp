@@ -75,6 +75,9 @@ void require_index(int i, std::size_t n, const char* field) {
 void validate(const ViewData& d) {
   require_per(d.point_subspace, d.points.size(), "point_subspace", "point");
   require_per(d.first_seen_s, d.points.size(), "first_seen_s", "point");
+  require_per(d.photo_views, d.points.size(), "photo_views", "point");
+  for (std::size_t i = 1; i < d.photos.size(); ++i)
+    require(d.photos[i].t_s >= d.photos[i - 1].t_s, "photo times must not decrease (photo " + std::to_string(i) + ")");
   for (double t : d.first_seen_s) require(!std::isnan(t), "first_seen_s holds NaN; use +infinity for never seen");
   require(d.reconstruction_error_m.size() == d.reconstruction.size(),
           "reconstruction_error_m has " + std::to_string(d.reconstruction_error_m.size()) + " entries for " +
@@ -95,13 +98,15 @@ void validate(const ViewData& d) {
 }
 
 json cloud_json(const ViewData& d) {
-  Packed pos("f32"), sub("i32"), seen("f32");
+  Packed pos("f32"), sub("i32"), seen("f32"), views("u32");
   for (const Vec3& p : d.points) pos.add_vec(p);
   for (int s : d.point_subspace) sub.add_i32(s);
   for (double t : d.first_seen_s) seen.add_f32(t);  // +inf stays +inf in float32
+  for (std::uint16_t v : d.photo_views) views.add(v);
   json j = {{"positions", pos.to_json()}};
   if (!d.point_subspace.empty()) j["subspace"] = sub.to_json();
   if (!d.first_seen_s.empty()) j["first_seen_s"] = seen.to_json();
+  if (!d.photo_views.empty()) j["photo_views"] = views.to_json();
   return j;
 }
 
@@ -162,6 +167,15 @@ json trajectory_json(const ViewData& d) {
   }
   return {{"t_s", t.to_json()}, {"positions", pos.to_json()}, {"pitch", pitch.to_json()},
           {"yaw", yaw.to_json()}, {"speed_mps", speed.to_json()}};
+}
+
+json photos_json(const ViewData& d) {
+  Packed t("f32"), pos("f32");
+  for (const TimedPose& p : d.photos) {
+    t.add_f32(p.t_s);
+    pos.add_vec(p.pose.position);
+  }
+  return {{"t_s", t.to_json()}, {"positions", pos.to_json()}};
 }
 
 json airspace_json(const ViewData& d) {
@@ -274,6 +288,7 @@ std::string view_html(const ViewData& data) {
       {"trajectory", trajectory_json(data)},
   };
   if (!data.reconstruction.empty()) j["reconstruction"] = reconstruction_json(data);
+  if (!data.photos.empty()) j["photos"] = photos_json(data);
   if (!data.airspace_edges.empty() || !data.airspace_only_points.empty()) j["airspace"] = airspace_json(data);
   std::string html;
   const std::string payload = script_safe(j);

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "fcplan/core/error.hpp"
+#include "fcplan/core/camera.hpp"
+#include "fcplan/io/plan_view.hpp"
 #include "fcplan/io/view_html.hpp"
 #include "test_support.hpp"
 
@@ -110,6 +112,37 @@ TEST(ViewHtml, ArraysRoundTripThroughBase64) {
   EXPECT_DOUBLE_EQ(j["report"]["metrics"]["trajectory_coverage"].get<double>(), 66.7);
 }
 
+TEST(ViewHtml, PhotosAndThePhotosThatSeeEachPoint) {
+  io::ViewData d = small_plan();
+  EXPECT_FALSE(data_of(io::view_html(d)).contains("photos"));  // none: no block, no colouring
+  EXPECT_FALSE(data_of(io::view_html(d))["cloud"].contains("photo_views"));
+  d.photos = {{0.25, {Vec3(9, 9, 0), 0, 0}}, {0.5, {Vec3(8, 8, 1), 0, 0.1}}};
+  d.photo_views = {2, 0, 700};
+  const json j = data_of(io::view_html(d));
+  EXPECT_EQ(floats(j["photos"]["t_s"]), (std::vector<float>{0.25f, 0.5f}));
+  EXPECT_EQ(floats(j["photos"]["positions"]), (std::vector<float>{9, 9, 0, 8, 8, 1}));
+  EXPECT_EQ(ints(j["cloud"]["photo_views"]), (std::vector<int>{2, 0, 700}));
+}
+
+TEST(ViewHtml, AddVisibilityCountsThePhotosThatSeeEachPoint) {
+  // A wall in the plane x = 0, facing +x; three photos look at its centre from 6 m, a fourth one
+  // from the same place looks away. The wall's centre is seen by exactly three.
+  io::ViewData d;
+  for (int y = -10; y <= 10; ++y)
+    for (int z = -10; z <= 10; ++z) d.points.emplace_back(0.0, 0.1 * y, 0.1 * z);
+  const std::size_t centre = 10 * 21 + 10;
+  for (const double dy : {-1.0, 0.0, 1.0}) {
+    Pose p;
+    p.position = Vec3(6.0, dy, 0.0);
+    look_at(p.position, Vec3::Zero(), p.pitch_rad, p.yaw_rad);
+    d.photos.push_back({static_cast<double>(d.photos.size()), p});
+  }
+  d.photos.push_back({3.0, {Vec3(6.0, 0.0, 0.0), 0.0, 0.0}});  // yaw 0 looks along +x, away
+  io::add_visibility(d, PlannerConfig{});
+  ASSERT_EQ(d.photo_views.size(), d.points.size());
+  EXPECT_EQ(d.photo_views[centre], 3);
+}
+
 TEST(ViewHtml, SkeletonBranchPerVertexAndJoints) {
   const io::ViewData d = small_plan();
   // Vertex 1 is the joint of all three branches: no branch; the others their own.
@@ -154,6 +187,12 @@ TEST(ViewHtml, InconsistentDataIsNamed) {
   d = small_plan();
   d.trajectory[1].t_s = -1.0;
   expect_error(d, "trajectory times");
+  d = small_plan();
+  d.photo_views = {1, 2};
+  expect_error(d, "photo_views");
+  d = small_plan();
+  d.photos = {{2.0, {}}, {1.0, {}}};
+  expect_error(d, "photo times");
 }
 
 TEST(ViewHtml, EmptyPlanStillMakesAPage) {

@@ -15,6 +15,9 @@ export function subspaceColour(i) {
 }
 
 export const SEEN = '#3ecf8e';
+// Photos that see a point: none (red), one, two, three or more (green: what photogrammetry needs).
+export const PHOTO_VIEWS = ['#ff4d4f', '#f97316', '#facc15', '#3ecf8e'];
+export const PHOTO_MARK = '#ffd23f';  // a photo on the timeline
 export const UNSEEN = '#ff4d4f';
 export const NOT_YET = '#4a515c';
 export const FORBIDDEN = '#c084fc';  // seen only from forbidden space (the airspace)

@@ -46,6 +46,7 @@ export function readPlanData(doc = document) {
   const tr = d.trajectory || {};
   const rec = d.reconstruction || {};
   const air = d.airspace || {};
+  const ph = d.photos || {};
   return {
     title: d.title || 'fcplan plan',
     subtitle: d.subtitle || '',
@@ -55,6 +56,7 @@ export function readPlanData(doc = document) {
       positions: cloud.positions || EMPTY_F32,
       subspace: cloud.subspace || null,
       firstSeen: cloud.first_seen_s || null,
+      photoViews: cloud.photo_views || null,  // per point: photos that see it (null = unknown)
       airspaceOnly: air.only_points || EMPTY_U32,  // seen only from forbidden space
     },
     airspace: { edges: air.edges || EMPTY_F32 },  // the limits' outlines, pairs of ends
@@ -71,6 +73,7 @@ export function readPlanData(doc = document) {
     },
     path: { positions: path.positions || EMPTY_F32, viewpoint: path.viewpoint || EMPTY_I32 },
     reconstruction: { positions: rec.positions || EMPTY_F32, error: rec.error_m || null },
+    photos: { t: ph.t_s || EMPTY_F32, positions: ph.positions || EMPTY_F32 },  // the photo schedule
     trajectory: {
       t: tr.t_s || EMPTY_F32,
       positions: tr.positions || EMPTY_F32,

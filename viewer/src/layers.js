@@ -82,12 +82,14 @@ attribute vec3 baseColor;
 // (normal: three declares it; here unoriented, zero where unknown)
 attribute float firstSeen;
 attribute float forbidden;  // 1: seen only from forbidden space (the airspace)
+attribute float photoViews; // photos that see the point, at most 3
 uniform float uTime;      // the playhead (s)
 uniform float uTimeline;  // 1 while the playhead is before the end of the flight
-uniform float uMode;      // 0: subspace colours, 1: seen / unseen
+uniform float uMode;      // 0: subspace colours, 1: seen / unseen, 2: photos that see it
 uniform float uSize;      // point diameter (m)
 uniform float uScale;     // drawing-buffer pixels per metre at unit depth
 uniform vec3 uSeen, uUnseen, uNotYet, uForbidden;
+uniform vec3 uViews[4];   // 0, 1, 2, 3 or more photos
 uniform vec2 uDepth;      // view depth of the scene's near and far side
 varying vec3 vColor;
 varying float vShade;
@@ -102,9 +104,11 @@ void main() {
   vShade = (0.38 + 0.62 * facing) * (1.0 - 0.35 * depth);
   bool never = firstSeen > 1e29;
   vec3 c = uMode < 0.5 ? baseColor : (never ? (forbidden > 0.5 ? uForbidden : uUnseen) : uSeen);
+  if (uMode > 1.5) c = uViews[int(clamp(photoViews, 0.0, 3.0) + 0.5)];
   // On the timeline a point keeps its colour once a pose has seen it; before that it is grey
-  // (a point no pose ever sees stays red in the seen / unseen colouring).
-  if (uTimeline > 0.5 && firstSeen > uTime && !(uMode > 0.5 && never)) c = uNotYet;
+  // (a point no pose ever sees stays red in the seen / unseen colouring). The photo colouring is
+  // the whole schedule's: the timeline does not change it.
+  if (uTimeline > 0.5 && firstSeen > uTime && uMode < 1.5 && !(uMode > 0.5 && never)) c = uNotYet;
   vColor = c;
 }`;
 
@@ -141,6 +145,9 @@ export function makeCloud(cloud) {
   const forbidden = new Float32Array(n);
   for (const i of cloud.airspaceOnly) if (i < n) forbidden[i] = 1;
   geo.setAttribute('forbidden', new THREE.BufferAttribute(forbidden, 1));
+  const views = new Float32Array(n);
+  if (cloud.photoViews) for (let i = 0; i < n && i < cloud.photoViews.length; i++) views[i] = Math.min(3, cloud.photoViews[i]);
+  geo.setAttribute('photoViews', new THREE.BufferAttribute(views, 1));
   const spacing = estimateSpacing(cloud.positions);
   geo.setAttribute('normal', new THREE.BufferAttribute(estimateNormals(cloud.positions, 2.5 * spacing), 3));
   performance.mark('fcplan:normals');
@@ -152,6 +159,7 @@ export function makeCloud(cloud) {
       uSize: { value: 1.25 * spacing }, uScale: { value: 500 },
       uSeen: { value: new THREE.Color(C.SEEN) }, uUnseen: { value: new THREE.Color(C.UNSEEN) },
       uNotYet: { value: new THREE.Color(C.NOT_YET) }, uForbidden: { value: new THREE.Color(C.FORBIDDEN) }, uDepth: { value: new THREE.Vector2(0, 1) },
+      uViews: { value: C.PHOTO_VIEWS.map((c) => new THREE.Color(c)) },
     },
   });
   const object = new THREE.Points(geo, material);
@@ -159,7 +167,7 @@ export function makeCloud(cloud) {
   const u = material.uniforms;
   return {
     object, spacing,
-    setMode(mode) { u.uMode.value = mode === 'seen' ? 1 : 0; },
+    setMode(mode) { u.uMode.value = mode === 'seen' ? 1 : mode === 'photos' ? 2 : 0; },
     setTime(t, active) { u.uTime.value = t; u.uTimeline.value = active ? 1 : 0; },
     setPixelScale(s) { u.uScale.value = s; },
     setDepthRange(near, far) { u.uDepth.value.set(near, far); },

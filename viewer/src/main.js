@@ -158,6 +158,25 @@ function start() {
   rateSel.addEventListener('change', () => { state.rate = Number(rateSel.value); });
   if (flight.count < 2) $('timeline').hidden = true;  // no trajectory, no timeline
 
+  // The photos of the schedule as ticks under the slider, at their times.
+  const marks = $('photo-marks');
+  function drawPhotoMarks() {
+    const times = data.photos.t;
+    marks.hidden = times.length === 0 || flight.duration <= 0;
+    if (marks.hidden) return;
+    const w = Math.max(1, Math.round(marks.clientWidth * (window.devicePixelRatio || 1)));
+    marks.width = w;
+    const g = marks.getContext('2d');
+    g.clearRect(0, 0, w, marks.height);
+    g.fillStyle = C.PHOTO_MARK;
+    for (const t of times) {
+      const x = Math.round(((t - flight.start) / flight.duration) * (w - 1));
+      g.fillRect(Math.min(w - 1, Math.max(0, x)), 0, 1, marks.height);
+    }
+  }
+  drawPhotoMarks();
+  window.addEventListener('resize', drawPhotoMarks);
+
   function setTime(t, fromScrub) {
     state.t = Math.min(flight.end, Math.max(flight.start, t));
     const active = state.t < flight.end;
@@ -230,7 +249,8 @@ function start() {
   const legend = () => P.fillLegend({
     mode: state.mode, subspaces, vmax, hasSkeleton: data.skeleton.joints.length > 0, hasTimeline: flight.known,
     hasPath: data.path.positions.length > 0, hasTrajectory: flight.count > 1,
-    hasForbidden: data.cloud.airspaceOnly.length > 0,
+    hasForbidden: data.cloud.airspaceOnly.length > 0, photos: data.photos.t.length,
+    hasPhotoViews: !!data.cloud.photoViews,
   });
   function setMode(mode) {
     state.mode = mode;
@@ -241,6 +261,12 @@ function start() {
   }
   for (const input of document.querySelectorAll('input[name=colour]')) input.addEventListener('change', () => setMode(input.value));
   if (!flight.known) $('colour-seen').disabled = true;
+  if (!data.cloud.photoViews) {
+    $('colour-photos').disabled = true;
+    $('colour-photos').parentElement.title = data.photos.t.length
+      ? 'Over a million points: the page leaves out how many photos see each point'
+      : 'The plan has no photos.csv';
+  }
   legend();
 
   // ---- hovering a viewpoint: the nearest frustum apex on screen within a few pixels ----

@@ -92,10 +92,14 @@ function swatch(colour) {
   return el('span', { class: 'sw', style: `background:${colour}` });
 }
 
-export function fillLegend({ mode, subspaces, vmax, hasSkeleton, hasTimeline, hasPath, hasTrajectory, hasForbidden }) {
+export function fillLegend({ mode, subspaces, vmax, hasSkeleton, hasTimeline, hasPath, hasTrajectory, hasForbidden,
+  photos = 0, hasPhotoViews = false }) {
   const box = $('legend');
   box.replaceChildren();
-  if (mode === 'seen') {
+  if (mode === 'photos' && hasPhotoViews) {
+    box.append(el('div', {}, `Photos that see a point (of ${photos})`));
+    ['none', '1', '2', '3 or more'].forEach((label, k) => box.append(el('div', { class: 'row' }, swatch(C.PHOTO_VIEWS[k]), label)));
+  } else if (mode === 'seen') {
     box.append(el('div', { class: 'row' }, swatch(C.SEEN), 'seen by the flight'));
     box.append(el('div', { class: 'row' }, swatch(C.UNSEEN), 'never seen'));
     if (hasForbidden) box.append(el('div', { class: 'row' }, swatch(C.FORBIDDEN), 'seen only from forbidden airspace'));
@@ -109,7 +113,9 @@ export function fillLegend({ mode, subspaces, vmax, hasSkeleton, hasTimeline, ha
   } else {
     box.append(el('div', { class: 'row' }, swatch(C.subspaceColour(-1)), 'cloud (no decomposition in the plan)'));
   }
-  if (hasTimeline) box.append(el('div', { class: 'row' }, swatch(C.NOT_YET), 'not seen yet (timeline)'));
+  if (hasTimeline && mode !== 'photos') box.append(el('div', { class: 'row' }, swatch(C.NOT_YET), 'not seen yet (timeline)'));
+  if (photos > 0) box.append(el('div', { class: 'row' }, el('span', { class: 'sw', style: `background:${C.PHOTO_MARK};width:3px` }),
+    `photo (${photos}, ticks under the timeline)`));
   if (hasSkeleton) {
     box.append(el('div', { class: 'row' }, el('span', { class: 'sw', style: 'background:#fff;border-radius:50%;border:2px solid #555' }),
       'skeleton joint'));

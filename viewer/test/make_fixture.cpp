@@ -249,6 +249,16 @@ int main(int argc, char** argv) {
       if (d.first_seen_s[i] == inf && sees(camera, f, s.pose.position, occupancy, scene.points[i]))
         d.first_seen_s[i] = s.t_s;
   }
+  // A photo every 2 s of flight, and how many of them see each point (the same visibility test).
+  d.photo_views.assign(scene.points.size(), 0);
+  for (double t = 0.0; t <= d.trajectory.back().t_s; t += 2.0) {
+    const auto& s = *std::lower_bound(d.trajectory.begin(), d.trajectory.end(), t,
+                                      [](const auto& sample, double x) { return sample.t_s < x; });
+    d.photos.push_back({s.t_s, s.pose});
+    const CameraFrame f = CameraFrame::of(s.pose.pitch_rad, s.pose.yaw_rad);
+    for (std::size_t i = 0; i < scene.points.size(); ++i)
+      if (sees(camera, f, s.pose.position, occupancy, scene.points[i])) ++d.photo_views[i];
+  }
   std::size_t seen = 0, seen_vp = 0;
   for (std::size_t i = 0; i < scene.points.size(); ++i) {
     seen += d.first_seen_s[i] < inf;

@@ -147,6 +147,24 @@ async function run() {
     const seen = await shot('colour-seen');
     check(changed(base, seen) > 0.001, 'colouring by seen / unseen changes the picture');
     check((await page.textContent('#legend')).includes('never seen'), 'the legend explains seen / unseen');
+    // The photo colouring (0, 1, 2, 3 or more photos) and the photos' ticks under the timeline.
+    if (!(await page.isDisabled('#colour-photos'))) {
+      await page.click('#colour-mode label:has(#colour-photos)');
+      const photos = await shot('colour-photos');
+      check(changed(base, photos) > 0.001, 'colouring by the photos that see each point changes the picture');
+      check((await page.textContent('#legend')).includes('Photos that see a point'), 'the legend explains the photo colouring');
+      const ticks = await page.evaluate(() => {
+        const c = document.getElementById('photo-marks');
+        if (c.hidden || c.width === 0) return 0;
+        const px = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+        let n = 0;
+        for (let i = 3; i < px.length; i += 4) n += px[i] > 0;
+        return n;
+      });
+      check(ticks > 0, `the photos are marked under the timeline (${ticks} pixels)`);
+    } else {
+      console.log('note: this page has no per-point photo views (no photos.csv): photo colouring not checked');
+    }
     await page.click('#colour-mode label:has(#colour-subspace)');
 
     // Hovering a viewpoint shows its tooltip and highlights its frustum.

@@ -12,7 +12,8 @@
 namespace fcplan::io {
 
 // Fills data.first_seen_s from data.points and data.trajectory (eval::first_seen_times, the poses
-// every eval.every_s) and each viewpoint's seen_points (eval::CoverageModel). Needs data.points.
+// every eval.every_s), each viewpoint's seen_points (eval::CoverageModel) and, with data.photos,
+// data.photo_views (eval::photo_views). Needs data.points.
 void add_visibility(ViewData& data, const PlannerConfig& config);
 
 // The report's key figures for the side panel: counts, timings_ms and metrics of report.json.
@@ -33,8 +34,8 @@ struct PlanFolderView {
   std::vector<std::string> notes;  // what was missing or assumed, for the log
 };
 
-// Reads a plan folder (report.json, viewpoints.csv, path.csv, trajectory.csv, decomposition.json;
-// each optional) and the cloud, and recomputes the visibility (eval.voxel_m unset: derived from the
+// Reads a plan folder (report.json, viewpoints.csv, path.csv, trajectory.csv, photos.csv,
+// decomposition.json; each optional) and the cloud, and recomputes the visibility (eval.voxel_m unset: derived from the
 // cloud). `cloud_path` empty: the report's
 // input.cloud. Plan files are in the input frame; the page draws in the cloud's local frame.
 PlanFolderView read_plan_view(const std::filesystem::path& dir, std::string cloud_path,

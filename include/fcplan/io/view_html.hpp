@@ -55,6 +55,12 @@ struct ViewData {
   };
   std::vector<Sample> trajectory;
 
+  // The photo schedule (photos.csv, local frame), marked on the timeline, and per cloud point how
+  // many of the photos see it (eval::photo_views: the coverage metric's frustum, range and
+  // occlusion), for the cloud's "photos" colouring. Either may be empty when unknown.
+  std::vector<TimedPose> photos;
+  std::vector<std::uint16_t> photo_views;
+
   // Points reconstructed from the flight's photos (`fcplan view --recon`, local frame), each with
   // its distance to the nearest cloud point; both empty when there is no reconstruction.
   std::vector<Vec3> reconstruction;
