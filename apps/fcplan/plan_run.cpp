@@ -30,6 +30,14 @@ void log_stage(PipelineStage stage, const Plan& p, double read_ms) {
       spdlog::info("photos: {} ({} at viewpoints, {} between; {:.1f} ms)", p.photos->photos.size(),
                    p.photos->at_viewpoints, p.photos->between, p.photos->time_ms);
       break;
+    case PipelineStage::kSorties: {
+      const SortiePlan& s = *p.sorties;
+      spdlog::info("sorties: {} on {} drone{}, {:.1f} s of flight in all, makespan {:.1f} s (lower bound {:.1f} s, "
+                   "gap {:.1f} %; {:.1f} ms)",
+                   s.sorties.size(), s.homes_m.size(), s.homes_m.size() == 1 ? "" : "s", s.total_flight_s,
+                   s.makespan_s, s.lower_bound_s, 100.0 * s.gap, s.time_ms);
+      break;
+    }
   }
 }
 

@@ -405,6 +405,19 @@ void CaptureStageConfig::validate() const {
   throw_if_any(problems);
 }
 
+void MissionConfig::validate(std::vector<std::string>& problems) const {
+  Checker c(problems, "mission");
+  c.non_negative("flight_budget_s", flight_budget_s);
+  c.at_least("drones", drones, 1);
+  c.positive("separation_m", separation_m);
+  if (home_m && !home_m->allFinite()) problems.push_back("mission.home_m must be three finite numbers");
+  for (const auto& h : homes_m)
+    if (!Vec3(h[0], h[1], h[2]).allFinite()) problems.push_back("mission.homes_m must hold finite numbers only");
+  if (!homes_m.empty() && static_cast<int>(homes_m.size()) != drones)
+    problems.push_back("mission.homes_m has " + std::to_string(homes_m.size()) + " homes for mission.drones = " +
+                       std::to_string(drones) + "; give one home per drone, or none (all start at mission.home_m)");
+}
+
 void PlannerConfig::validate() const {
   std::vector<std::string> problems;
   camera.validate(problems);
@@ -417,6 +430,7 @@ void PlannerConfig::validate() const {
   trajectory.validate(problems);
   eval.validate(problems);
   airspace.validate(problems);
+  mission.validate(problems);
   check_camera_rules(camera, problems);
   check_capture_rules(camera, capture, viewpoints, problems);
   // The viewpoint rules on the distance and range the run will use (a GSD derives both).

@@ -154,6 +154,7 @@ const char* type_name(const std::string&) { return "a name"; }
 const char* type_name(const std::vector<std::array<double, 6>>&) {
   return "a list of boxes [[xmin, ymin, zmin, xmax, ymax, zmax], ...]";
 }
+const char* type_name(const std::vector<std::array<double, 3>>&) { return "a list of positions [[x, y, z], ...]"; }
 const char* type_name(const Ring&) { return "a ring [[x, y], ...] whose last vertex repeats its first"; }
 const char* type_name(const std::vector<KeepOutPrism>&) {
   return "a list of {polygon: [[x, y], ...], floor_m: Z, ceiling_m: Z}";

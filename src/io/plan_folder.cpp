@@ -9,6 +9,7 @@
 #include "fcplan/io/output_dir.hpp"
 #include "fcplan/io/plan_files.hpp"
 #include "fcplan/io/plan_view.hpp"
+#include "fcplan/io/sortie_files.hpp"
 #include "fcplan/io/trajectory_files.hpp"
 #include "fcplan/io/view_html.hpp"
 
@@ -64,6 +65,15 @@ json planning_json(const PlanningResult& pr, const PlanningConfig& config) {
 }
 
 }  // namespace
+
+std::vector<std::string> plan_violations(const Plan& plan) {
+  std::vector<std::string> out = plan.trajectory ? plan.trajectory->violations : std::vector<std::string>{};
+  if (plan.sorties && plan.sorties->sorties.size() > 1)
+    for (std::size_t i = 0; i < plan.sorties->sorties.size(); ++i)
+      for (const std::string& v : plan.sorties->sorties[i].trajectory.violations)
+        out.push_back("sorties/" + sortie_dir_name(static_cast<int>(i) + 1) + ": " + v);
+  return out;
+}
 
 json capture_metrics_json(const eval::CaptureMetrics& m) {
   json c = {{"photos", m.photos},
@@ -190,7 +200,14 @@ json plan_report(const ScenePlan& s, std::size_t points, const PlanSource& sourc
                           {"eval", s.metrics ? json(s.eval_ms) : json(nullptr)}};
   report["planning"] = planning_json(plan.planning, s.config.planning);
   if (plan.trajectory) report["trajectory"] = trajectory_report(*plan.trajectory, s.local_config);
-  report["violations"] = plan.trajectory ? plan.trajectory->violations : std::vector<std::string>{};
+  report["violations"] = plan_violations(plan);
+  if (plan.sorties) {
+    json sj = sorties_json(*plan.sorties, s.config, s.frame);
+    sj.erase("sorties");
+    sj["count"] = plan.sorties->sorties.size();
+    sj["time_ms"] = plan.sorties->time_ms;
+    report["sorties"] = sj;
+  }
   report["metrics"] = metrics_json(s.metrics.value_or(eval::Metrics{}));
   report["capture"] = capture_json(plan, s.capture);
   report["cloud"] = {{"offset_m", vec(offset)}};
@@ -205,20 +222,9 @@ PlanFolderResult write_plan_folder(const std::filesystem::path& out_dir, const S
   std::vector<ViewpointRow> vrows;
   for (const auto& v : plan.viewpoints.viewpoints) vrows.push_back({frame.to_input(v.pose), v.subspace});
   write_viewpoints_csv(dir.path("viewpoints.csv").string(), vrows);
-  std::vector<Waypoint> w = plan.path().waypoints;
-  for (auto& p : w) p.pose = frame.to_input(p.pose);
-  write_path_csv(dir.path("path.csv").string(), w);
-  if (plan.trajectory) {
-    auto samples = trajectory_csv_samples(plan.trajectory->samples);
-    for (auto& smp : samples) smp.pose = frame.to_input(smp.pose);
-    write_trajectory_csv(dir.path("trajectory.csv").string(), samples);
-    write_trajectory_pieces_json(dir.path("trajectory_pieces.json"), plan.trajectory->trajectory);
-  }
-  if (plan.photos) {
-    std::vector<PhotoRow> rows;
-    for (const Photo& p : plan.photos->photos) rows.push_back({p.t_s, frame.to_input(p.pose), p.viewpoint});
-    write_photos_csv(dir.path("photos.csv").string(), rows);
-  }
+  write_flight_files(dir.tmp_dir(), plan.path(), plan.trajectory ? &*plan.trajectory : nullptr,
+                     plan.photos ? &*plan.photos : nullptr, frame);
+  if (plan.sorties) write_sorties(dir.tmp_dir(), *plan.sorties, s.config, frame);
   const Skeleton& sk = plan.decomposition.skeleton;
   std::vector<int> vertex_branch(sk.vertices.size(), 0);
   for (std::size_t b = 0; b < sk.branches.size(); ++b)
@@ -251,7 +257,7 @@ PlanFolderResult write_plan_folder(const std::filesystem::path& out_dir, const S
   }
   PlanFolderResult out;
   out.final_dir = dir.final_dir();
-  out.violations = plan.trajectory ? plan.trajectory->violations : std::vector<std::string>{};
+  out.violations = plan_violations(plan);
   out.rejected = !out.violations.empty();
   if (out.rejected) {
     out.dir = dir.final_dir().string() + "-rejected";

@@ -16,18 +16,33 @@ Plan run_pipeline(const SurfaceCloud& cloud, const PlannerConfig& config, const 
   plan.viewpoints = generate_viewpoints(cloud, plan.decomposition, ViewpointStageConfig(config));  // V
   plan.path_total_ms += plan.viewpoints.map_time_ms + plan.viewpoints.time_ms;
   done(PipelineStage::kViewpoints);
+  // Sorties start and end at home: the single flight they are cut from is closed, from there.
+  PlannerConfig flight = config;
+  if (config.mission.split()) {
+    check_flight_budget(plan.viewpoints.viewpoints, config, options.input_offset_m);
+    flight.planning.return_home = true;
+    flight.scene.start_m = mission_home(config);
+  }
   plan.planning = plan_coverage_path(plan.viewpoints.viewpoints, plan.decomposition.skeleton, plan.viewpoints.map,
-                                     PlanningStageConfig(config));  // VI
+                                     PlanningStageConfig(flight));  // VI
   plan.path_total_ms += plan.planning.timing.total_ms;
   order_viewpoints_by_flight(plan.viewpoints.viewpoints, plan.planning.path);
   done(PipelineStage::kPlanning);
   if (options.trajectory) {
     plan.trajectory = optimise_trajectory(plan.planning.path, plan.viewpoints.map.inflated, cloud.points,
-                                          TrajectoryStageConfig(config));  // VI, end
+                                          TrajectoryStageConfig(flight));  // VI, end
     done(PipelineStage::kTrajectory);
     const SparseOccupancy surface = SparseOccupancy::of_points(cloud.points, *config.scene.map_resolution_m);
     plan.photos = schedule_photos(timed_flight(*plan.trajectory, plan.planning.path), surface, CaptureStageConfig(config));
     done(PipelineStage::kPhotos);
+    if (config.mission.split()) {
+      plan.sorties = plan_sorties(plan, cloud.points, flight);
+      if (plan.sorties->sorties.size() > 1) {
+        plan.trajectory.reset();
+        plan.photos.reset();
+      }
+      done(PipelineStage::kSorties);
+    }
   }
   return plan;
 }

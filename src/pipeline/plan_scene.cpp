@@ -59,6 +59,14 @@ std::vector<Vec3> shifted(const std::vector<Vec3>& pts, const Vec3& offset) {
 
 std::vector<TimedPose> trajectory_poses(const Plan& plan) {
   std::vector<TimedPose> out;
+  if (plan.sorties) {  // the sorties flown back to back: the metric's time and length are their sums
+    double t0 = 0.0;
+    for (const Sortie& s : plan.sorties->sorties) {
+      for (const auto& st : s.trajectory.samples) out.push_back({t0 + st.t_s, {st.position, st.pitch_rad, st.yaw_rad}});
+      t0 += s.duration_s();
+    }
+    return out;
+  }
   if (plan.trajectory)
     for (const auto& st : plan.trajectory->samples) out.push_back({st.t_s, {st.position, st.pitch_rad, st.yaw_rad}});
   return out;
@@ -66,6 +74,15 @@ std::vector<TimedPose> trajectory_poses(const Plan& plan) {
 
 std::vector<TimedPose> photo_poses(const Plan& plan) {
   std::vector<TimedPose> out;
+  if (plan.sorties) {
+    double t0 = 0.0;
+    for (const Sortie& s : plan.sorties->sorties) {
+      if (s.photos)
+        for (const Photo& p : s.photos->photos) out.push_back({t0 + p.t_s, p.pose});
+      t0 += s.duration_s();
+    }
+    return out;
+  }
   if (plan.photos)
     for (const Photo& p : plan.photos->photos) out.push_back({p.t_s, p.pose});
   return out;
@@ -97,7 +114,7 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
   s.config = s.frame.to_input(s.local_config);
   if (options.on_setup) options.on_setup(s);
 
-  s.plan = run_pipeline(cloud, s.local_config, {options.trajectory, options.on_stage});
+  s.plan = run_pipeline(cloud, s.local_config, {options.trajectory, options.on_stage, s.frame.offset_m});
 
   if (options.evaluate) {
     const auto t0 = std::chrono::steady_clock::now();

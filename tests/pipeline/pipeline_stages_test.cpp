@@ -48,6 +48,9 @@ TEST(PipelineStages, EachStageIsReportedOnceInOrderWithItsResult) {
           ASSERT_TRUE(p.photos.has_value());
           EXPECT_EQ(p.photos->at_viewpoints, static_cast<int>(p.viewpoints.viewpoints.size()));
           break;
+        case PipelineStage::kSorties:
+          ADD_FAILURE() << "no sorties without mission.flight_budget_s or mission.drones";
+          break;
       }
     };
     const Plan plan = run_pipeline(cloud, config, options);

@@ -304,6 +304,23 @@ struct TrajectoryConfig {
   void validate(std::vector<std::string>& problems) const;
 };
 
+// Flying the plan in sorties and with several drones (issue 22; pipeline/sorties.hpp). With the
+// defaults (no budget, one drone) the plan is one flight, as without this section.
+struct MissionConfig {
+  double flight_budget_s = 0.0;       // the longest flight one battery allows, reserve taken off; 0 = one flight
+  int drones = 1;                     // drones that fly the sorties, starting together
+  std::optional<Vec3> home_m;         // where every sortie starts and ends; unset: scene.start_m
+  std::vector<std::array<double, 3>> homes_m;  // one home per drone (overrides home_m); empty: home_m for all
+  double separation_m = 5.0;          // drones in the air at once keep this far apart at every sample
+
+  bool split() const { return flight_budget_s > 0.0 || drones > 1; }
+  template <class V> void visit(V&& v) {
+    v("flight_budget_s", flight_budget_s); v("drones", drones); v("home_m", home_m); v("homes_m", homes_m);
+    v("separation_m", separation_m);
+  }
+  void validate(std::vector<std::string>& problems) const;
+};
+
 // Coverage evaluation (BENCHMARK.md "Coverage metric").
 struct EvalConfig {
   std::optional<double> voxel_m;       // occlusion grid; unset: the metric's 0.2 m, coarser only where
@@ -391,12 +408,13 @@ struct PlannerConfig {
   TrajectoryConfig trajectory;
   EvalConfig eval;
   Airspace airspace;  // core/airspace.hpp
+  MissionConfig mission;
 
   // Visits each section as (name, struct).
   template <class V> void visit_sections(V&& v) {
     v("camera", camera); v("capture", capture); v("scene", scene); v("limits", limits); v("skeleton", skeleton);
     v("viewpoints", viewpoints); v("planning", planning); v("trajectory", trajectory);
-    v("eval", eval); v("airspace", airspace);
+    v("eval", eval); v("airspace", airspace); v("mission", mission);
   }
 
   // Throws ConfigError naming every bad field once ("camera.hfov_deg must be in (0, 180), got -5"),

@@ -25,6 +25,10 @@ struct PlanSource {
   std::string eval_path;     // the evaluation cloud (empty: the input)
 };
 
+// The trajectory's violations, and with several sorties each sortie's, named by its folder
+// ("sorties/02: ..."): report.json's `violations`, the reason a folder is rejected.
+std::vector<std::string> plan_violations(const Plan& plan);
+
 // report.json: inputs, the parameters used, derived values, counts, stage timings, metrics.
 nlohmann::json plan_report(const ScenePlan& plan, std::size_t points, const PlanSource& source);
 

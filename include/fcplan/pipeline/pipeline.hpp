@@ -10,6 +10,7 @@
 #include "fcplan/capture/photos.hpp"
 #include "fcplan/core/config.hpp"
 #include "fcplan/core/types.hpp"
+#include "fcplan/pipeline/sorties.hpp"
 #include "fcplan/planning/planner.hpp"
 #include "fcplan/skeleton/decomposition.hpp"
 #include "fcplan/trajectory/optimise.hpp"
@@ -20,13 +21,15 @@ namespace fcplan {
 struct Plan;
 
 // The stages of run_pipeline, in order.
-enum class PipelineStage { kDecomposition, kViewpoints, kPlanning, kTrajectory, kPhotos };
+// kSorties only when the config splits the flight (mission.flight_budget_s, mission.drones).
+enum class PipelineStage { kDecomposition, kViewpoints, kPlanning, kTrajectory, kPhotos, kSorties };
 
 struct PipelineOptions {
   bool trajectory = true;  // optimise the trajectory after the coverage path
   // Called after each stage with the plan so far (its result filled in), so that a caller can
   // report progress on a long run; no stage waits on it.
   std::function<void(PipelineStage, const Plan&)> on_stage;
+  Vec3 input_offset_m = Vec3::Zero();  // positions in messages are shown in the input frame (local + this)
 };
 
 struct Plan {
@@ -35,6 +38,10 @@ struct Plan {
   PlanningResult planning;                // paper VI; path viewpoint indices refer to viewpoints
   std::optional<TrajectoryResult> trajectory;  // unless PipelineOptions::trajectory is false
   std::optional<PhotoSchedule> photos;         // along the trajectory (photos.csv)
+  // With mission.flight_budget_s or mission.drones > 1: the sorties. The plan's own path is then the
+  // single closed flight they are cut from; with more than one sortie its trajectory and photos
+  // are left out (each sortie has its own).
+  std::optional<SortiePlan> sorties;
   double path_total_ms = 0.0;  // decomposition + map + viewpoints + planning (the paper's count)
 
   const CoveragePath& path() const { return planning.path; }

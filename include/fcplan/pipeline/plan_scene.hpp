@@ -69,7 +69,9 @@ eval::Metrics evaluate_scene(const SurfaceCloud& cloud, const std::vector<TimedP
 eval::CaptureMetrics evaluate_photos(const SurfaceCloud& cloud, const std::vector<TimedPose>& photos,
                                      const PlannerConfig& config);
 
-// The plan's trajectory samples, viewpoints and photos as the metric takes them (local frame).
+// The plan's trajectory samples, viewpoints and photos as the metric takes them (local frame). With
+// sorties, theirs, flown back to back on one clock (the metric's execution time is then the
+// sorties' total flight time, its length their summed length).
 std::vector<TimedPose> trajectory_poses(const Plan& plan);
 std::vector<TimedPose> photo_poses(const Plan& plan);
 std::vector<Pose> viewpoint_poses(const Plan& plan);

@@ -1,0 +1,352 @@
+// plan_sorties: the split of the single flight into sorties, their planning, and their drones
+// (sorties.hpp).
+#include "fcplan/pipeline/sorties.hpp"
+
+#include <oneapi/tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "fcplan/core/error.hpp"
+#include "fcplan/geometry/sparse_occupancy.hpp"
+#include "fcplan/pipeline/pipeline.hpp"
+#include "fcplan/planning/leg_cache.hpp"
+#include "fcplan/planning/safe_space.hpp"
+
+namespace fcplan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Rounds of splitting a sortie again whose checked flight exceeded the budget.
+constexpr int kResplitRounds = 8;
+// Caps tried for the makespan of several drones, between the longest round trip and the budget.
+constexpr int kCapSteps = 60;
+
+std::vector<Vec3> homes_of(const PlannerConfig& config) {
+  const int k = std::max(1, config.mission.drones);
+  std::vector<Vec3> out;
+  if (!config.mission.homes_m.empty())
+    for (const auto& h : config.mission.homes_m) out.emplace_back(h[0], h[1], h[2]);
+  else
+    out.assign(static_cast<std::size_t>(k), config.mission.home_m.value_or(*config.scene.start_m));
+  return out;
+}
+
+std::string position_text(const Vec3& p) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(1) << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
+// A run of the single flight's viewpoints [first, last) flown from home to home by one drone.
+struct Piece {
+  int first = 0, last = 0;
+  int drone = 0;
+  double estimate_s = 0.0;
+};
+
+// The estimates the split works on: when the single flight passes each viewpoint, and each
+// home's legs to every viewpoint (rest to rest along the planner's safe leg).
+struct SplitModel {
+  std::vector<double> pass_s;               // per viewpoint (flight order)
+  std::vector<std::vector<double>> home_s;  // per drone, per viewpoint
+  std::vector<int> subspace;                // per viewpoint
+
+  int size() const { return static_cast<int>(pass_s.size()); }
+  double estimate(int first, int last, int drone) const {
+    return home_s[drone][first] + (pass_s[last - 1] - pass_s[first]) + home_s[drone][last - 1];
+  }
+  // The drone whose home makes the piece shortest (one home: drone 0).
+  int nearest_drone(int first, int last) const {
+    int best = 0;
+    for (int d = 1; d < static_cast<int>(home_s.size()); ++d)
+      if (estimate(first, last, d) < estimate(first, last, best)) best = d;
+    return best;
+  }
+};
+
+SplitModel split_model(const Plan& plan, const std::vector<Vec3>& homes, const PlannerConfig& config) {
+  SplitModel m;
+  const auto& vps = plan.viewpoints.viewpoints;
+  const int n = static_cast<int>(vps.size());
+  m.pass_s.assign(static_cast<std::size_t>(n), -1.0);
+  const auto& wps = plan.planning.path.waypoints;
+  const auto& times = plan.trajectory->waypoint_times_s;
+  for (std::size_t w = 0; w < wps.size() && w < times.size(); ++w) {
+    const int v = wps[w].viewpoint;
+    if (v >= 0 && v < n && m.pass_s[v] < 0.0) m.pass_s[v] = times[w];
+  }
+  for (int v = 1; v < n; ++v) m.pass_s[v] = std::max(m.pass_s[v], m.pass_s[v - 1]);
+  for (const Viewpoint& v : vps) m.subspace.push_back(v.subspace);
+  const SafeSpace space(plan.viewpoints.map, config.scene.flight_floor_m());
+  for (const Vec3& home : homes) {
+    LegCache legs(space, vps, home, config.limits);
+    LegCache::Pairs pairs;
+    for (int v = 0; v < n; ++v) pairs.emplace_back(kStart, v);
+    legs.search(pairs);
+    std::vector<double> h(static_cast<std::size_t>(n));
+    for (int v = 0; v < n; ++v)
+      h[v] = std::max(rest_to_rest_s(legs.length(kStart, v), config.limits), legs.cost(kStart, v));
+    m.home_s.push_back(std::move(h));
+  }
+  return m;
+}
+
+// The cuts of viewpoints [first, last) into pieces of at most `cap_s` each (estimated) that
+// minimise the summed estimate plus kInsideSubspaceCut per cut inside a subspace; exact for the
+// order (dynamic programming over the cut positions). A viewpoint whose own round trip exceeds the
+// cap becomes a piece of its own.
+std::vector<Piece> split(const SplitModel& m, int first, int last, double cap_s) {
+  const int n = last - first;
+  std::vector<double> best(static_cast<std::size_t>(n + 1), std::numeric_limits<double>::infinity());
+  std::vector<int> from(static_cast<std::size_t>(n + 1), 0);
+  best[0] = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(best[i])) continue;
+    const int a = first + i;
+    const double cut = (i > 0 && m.subspace[a - 1] == m.subspace[a]) ? kInsideSubspaceCut : 0.0;
+    for (int j = i + 1; j <= n; ++j) {
+      if (j > i + 1 && m.pass_s[first + j - 1] - m.pass_s[a] > cap_s) break;  // longer runs only take longer
+      const double e = m.estimate(a, first + j, m.nearest_drone(a, first + j));
+      if (e > cap_s && j > i + 1) continue;
+      if (best[i] + e + cut < best[j]) {
+        best[j] = best[i] + e + cut;
+        from[j] = i;
+      }
+    }
+  }
+  std::vector<Piece> out;
+  for (int j = n; j > 0; j = from[j]) {
+    Piece p{first + from[j], first + j, 0, 0.0};
+    p.drone = m.nearest_drone(p.first, p.last);
+    p.estimate_s = m.estimate(p.first, p.last, p.drone);
+    out.push_back(p);
+  }
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+// Longest first, each to the drone that is free first (LPT); one home: any drone. With one home
+// per drone a piece keeps the drone it was estimated for. Returns the estimated makespan.
+double assign(std::vector<Piece>& pieces, int drones, bool one_home, const std::vector<double>& duration_s) {
+  std::vector<double> busy(static_cast<std::size_t>(drones), 0.0);
+  std::vector<std::size_t> order(pieces.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return duration_s[a] > duration_s[b]; });
+  for (const std::size_t i : order) {
+    if (one_home) pieces[i].drone = static_cast<int>(std::min_element(busy.begin(), busy.end()) - busy.begin());
+    busy[pieces[i].drone] += duration_s[i];
+  }
+  return *std::max_element(busy.begin(), busy.end());
+}
+
+std::vector<double> estimates_of(const std::vector<Piece>& pieces) {
+  std::vector<double> out;
+  for (const Piece& p : pieces) out.push_back(p.estimate_s);
+  return out;
+}
+
+// The first split: under the budget for one drone; for several, the cap whose split has the
+// shortest estimated makespan (then the smallest total).
+std::vector<Piece> first_split(const SplitModel& m, const PlannerConfig& config, bool one_home) {
+  const double budget = config.mission.flight_budget_s;
+  const int drones = config.mission.drones;
+  if (drones == 1) return split(m, 0, m.size(), budget);
+  double lo = 0.0;
+  for (int v = 0; v < m.size(); ++v) lo = std::max(lo, m.estimate(v, v + 1, m.nearest_drone(v, v + 1)));
+  double hi = m.estimate(0, m.size(), 0);
+  if (budget > 0.0) hi = std::min(hi, budget);
+  lo = std::min(lo, hi);
+  std::vector<Piece> best;
+  double best_makespan = std::numeric_limits<double>::infinity(), best_total = 0.0;
+  for (int k = 0; k <= kCapSteps; ++k) {
+    const double cap = lo * std::pow(hi / lo, static_cast<double>(k) / kCapSteps);
+    std::vector<Piece> pieces = split(m, 0, m.size(), cap);
+    const std::vector<double> e = estimates_of(pieces);
+    const double makespan = assign(pieces, drones, one_home, e);
+    double total = 0.0;
+    for (double x : e) total += x;
+    if (makespan < best_makespan - 1e-9 || (makespan < best_makespan + 1e-9 && total < best_total)) {
+      best_makespan = makespan;
+      best_total = total;
+      best = std::move(pieces);
+    }
+  }
+  return best;
+}
+
+// The piece flown: planned again from its drone's home to home over its viewpoints, optimised,
+// checked, photographed.
+Sortie fly(const Piece& piece, const Plan& plan, const std::vector<Vec3>& homes, const std::vector<Vec3>& cloud,
+           const SparseOccupancy& surface, const PlannerConfig& config) {
+  const auto& vps = plan.viewpoints.viewpoints;
+  std::vector<Viewpoint> subset(vps.begin() + piece.first, vps.begin() + piece.last);
+  PlanningStageConfig pc(config);
+  pc.scene.start_m = homes[piece.drone];
+  pc.planning.return_home = true;
+  Sortie s;
+  s.drone = piece.drone;
+  s.planning = plan_coverage_path(subset, plan.decomposition.skeleton, plan.viewpoints.map, pc);
+  for (Waypoint& w : s.planning.path.waypoints)
+    if (w.viewpoint >= 0) {
+      w.viewpoint += piece.first;
+      s.viewpoints.push_back(w.viewpoint);
+    }
+  TrajectoryStageConfig tc(config);
+  tc.scene.start_m = homes[piece.drone];
+  s.trajectory = optimise_trajectory(s.planning.path, plan.viewpoints.map.inflated, cloud, tc);
+  s.photos = schedule_photos(timed_flight(s.trajectory, s.planning.path), surface, CaptureStageConfig(config));
+  return s;
+}
+
+}  // namespace
+
+Vec3 mission_home(const PlannerConfig& config, int drone) { return homes_of(config).at(static_cast<std::size_t>(drone)); }
+
+double rest_to_rest_s(double length_m, const LimitsConfig& limits) {
+  const double a = limits.a_max_mps2, j = limits.j_max_mps3;
+  // Speeding up from rest to v: time and distance (an S-curve; mean speed v / 2).
+  const auto up = [&](double v) { return v * j >= a * a ? v / a + a / j : 2.0 * std::sqrt(v / j); };
+  const auto up_distance = [&](double v) { return 0.5 * v * up(v); };
+  const double v_max = limits.v_max_mps;
+  if (length_m <= 0.0) return 0.0;
+  if (2.0 * up_distance(v_max) <= length_m) return 2.0 * up(v_max) + (length_m - 2.0 * up_distance(v_max)) / v_max;
+  double lo = 0.0, hi = v_max;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (2.0 * up_distance(mid) < length_m ? lo : hi) = mid;
+  }
+  return 2.0 * up(0.5 * (lo + hi));
+}
+
+void check_flight_budget(const std::vector<Viewpoint>& viewpoints, const PlannerConfig& config,
+                         const Vec3& input_offset_m) {
+  const double budget = config.mission.flight_budget_s;
+  if (budget <= 0.0 || viewpoints.empty()) return;
+  const std::vector<Vec3> homes = homes_of(config);
+  int worst = 0;
+  double worst_s = 0.0;
+  for (std::size_t v = 0; v < viewpoints.size(); ++v) {
+    double need = std::numeric_limits<double>::infinity();
+    for (const Vec3& h : homes)
+      need = std::min(need, 2.0 * rest_to_rest_s((viewpoints[v].pose.position - h).norm(), config.limits));
+    if (need > worst_s) {
+      worst_s = need;
+      worst = static_cast<int>(v);
+    }
+  }
+  if (worst_s <= budget) return;
+  std::ostringstream m;
+  m << std::fixed << std::setprecision(1) << "mission.flight_budget_s = " << budget
+    << " s is shorter than the round trip from home to the farthest viewpoint, at "
+    << position_text(viewpoints[worst].pose.position + input_offset_m) << " (subspace " << viewpoints[worst].subspace
+    << "), which needs at least " << worst_s
+    << " s (straight there and back at the limits); raise mission.flight_budget_s to at least that, or move "
+       "the home (mission.home_m) closer";
+  throw ConfigError({m.str()});
+}
+
+SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const PlannerConfig& config) {
+  const auto t0 = Clock::now();
+  if (!plan.trajectory) throw PlanningError("sorties need the single flight's trajectory (run the trajectory stage)");
+  SortiePlan out;
+  out.homes_m = homes_of(config);
+  out.one_flight_s = plan.trajectory->execution_time_s;
+  const double budget = config.mission.flight_budget_s;
+  const int drones = config.mission.drones;
+  const bool one_home = config.mission.homes_m.empty();
+
+  if (drones == 1 && out.one_flight_s <= budget) {  // the single flight fits: it is the one sortie
+    Sortie s;
+    s.planning = plan.planning;
+    s.trajectory = *plan.trajectory;
+    s.photos = plan.photos;
+    for (const Waypoint& w : plan.planning.path.waypoints)
+      if (w.viewpoint >= 0) s.viewpoints.push_back(w.viewpoint);
+    out.sorties.push_back(std::move(s));
+  } else {
+    const SplitModel model = split_model(plan, out.homes_m, config);
+    const SparseOccupancy surface = SparseOccupancy::of_points(cloud, *config.scene.map_resolution_m);
+    std::vector<Piece> pieces = first_split(model, config, one_home);
+    std::vector<Sortie> flown(pieces.size());
+    std::vector<char> done(pieces.size(), 0);
+    for (int round = 0;; ++round) {
+      tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t i) {
+        if (!done[i]) flown[i] = fly(pieces[i], plan, out.homes_m, cloud, surface, config);
+      });
+      std::fill(done.begin(), done.end(), 1);
+      std::vector<Piece> next_pieces;
+      std::vector<Sortie> next_flown;
+      std::vector<char> next_done;
+      bool changed = false;
+      for (std::size_t i = 0; i < pieces.size(); ++i) {
+        const double d = flown[i].duration_s();
+        if (budget <= 0.0 || d <= budget) {
+          next_pieces.push_back(pieces[i]);
+          next_flown.push_back(std::move(flown[i]));
+          next_done.push_back(1);
+          continue;
+        }
+        if (pieces[i].last - pieces[i].first == 1 || round == kResplitRounds) {
+          std::ostringstream m;
+          m << std::fixed << std::setprecision(1) << "mission.flight_budget_s = " << budget
+            << " s: the sortie over viewpoints " << pieces[i].first << ".." << pieces[i].last - 1 << " needs " << d
+            << " s when flown; raise mission.flight_budget_s";
+          throw PlanningError(m.str());
+        }
+        // Tighter by the share the flight overran, on this piece's viewpoints only.
+        const double cap = pieces[i].estimate_s * budget / d * 0.98;
+        for (Piece p : split(model, pieces[i].first, pieces[i].last, cap)) {
+          p.drone = pieces[i].drone;
+          next_pieces.push_back(p);
+          next_flown.emplace_back();
+          next_done.push_back(0);
+        }
+        ++out.resplits;
+        changed = true;
+      }
+      pieces = std::move(next_pieces);
+      flown = std::move(next_flown);
+      done = std::move(next_done);
+      if (!changed) break;
+    }
+    std::vector<double> durations;
+    for (const Sortie& s : flown) durations.push_back(s.duration_s());
+    assign(pieces, drones, one_home, durations);
+    // By drone, then in the single flight's order: a crew flies each drone's list in turn.
+    std::vector<std::size_t> order(pieces.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return pieces[a].drone != pieces[b].drone ? pieces[a].drone < pieces[b].drone : pieces[a].first < pieces[b].first;
+    });
+    for (const std::size_t i : order) {
+      flown[i].drone = pieces[i].drone;
+      out.sorties.push_back(std::move(flown[i]));
+    }
+  }
+
+  std::vector<const Trajectory*> flights;
+  std::vector<int> drone_of;
+  for (const Sortie& s : out.sorties) {
+    flights.push_back(&s.trajectory.trajectory);
+    drone_of.push_back(s.drone);
+    out.total_flight_s += s.duration_s();
+  }
+  const DroneSchedule schedule = separate_drones(flights, drone_of, config.mission.separation_m);
+  for (std::size_t i = 0; i < out.sorties.size(); ++i) out.sorties[i].start_s = schedule.start_s[i];
+  out.makespan_s = schedule.makespan_s;
+  out.min_separation_m = schedule.min_separation_m;
+  out.min_separation_t_s = schedule.min_separation_t_s;
+  out.waits_s = schedule.waits_s;
+  out.lower_bound_sorties = budget > 0.0 ? static_cast<int>(std::ceil(out.one_flight_s / budget - 1e-9)) : 1;
+  out.lower_bound_s = out.one_flight_s / drones;
+  out.gap = (drones == 1 ? out.total_flight_s : out.makespan_s) / out.lower_bound_s - 1.0;
+  out.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace fcplan
