@@ -13,6 +13,7 @@
 #include "fcplan/core/error.hpp"
 #include "fcplan/io/cloud_io.hpp"
 #include "fcplan/io/config_file.hpp"
+#include "fcplan/io/sortie_files.hpp"
 #include "fcplan/io/plan_folder.hpp"
 #include "fcplan/io/trajectory_files.hpp"
 #include "fcplan/pipeline/plan_scene.hpp"
@@ -118,8 +119,10 @@ struct PyPlan {
     });
   }
   py::object report() const { return json_to_python(io::plan_report(scene, cloud.points.size(), source)); }
-  std::vector<std::string> violations() const {
-    return scene.plan.trajectory ? scene.plan.trajectory->violations : std::vector<std::string>{};
+  std::vector<std::string> violations() const { return io::plan_violations(scene.plan); }
+  py::object sorties() const {
+    if (!scene.plan.sorties) return py::none();
+    return json_to_python(io::sorties_json(*scene.plan.sorties, scene.config, scene.frame));
   }
   std::string write(const std::string& dir, bool view) const {
     const io::PlanFolderResult r = io::write_plan_folder(dir, cloud, scene, source, {view, {}});
@@ -231,7 +234,10 @@ PYBIND11_MODULE(fcplan, m) {
       .def_property_readonly("photos", [](const PyPlan&) { return py::none(); },
                              "the photo schedule: None until the planner makes one")
       .def_property_readonly("report", &PyPlan::report, "report.json as a dict")
-      .def_property_readonly("violations", &PyPlan::violations, "the trajectory's limit violations (empty: none)")
+      .def_property_readonly("violations", &PyPlan::violations,
+                             "the trajectory's limit violations, and each sortie's (empty: none)")
+      .def_property_readonly("sorties", &PyPlan::sorties,
+                             "sorties.json as a dict with mission.flight_budget_s or mission.drones, else None")
       .def("write", &PyPlan::write, py::arg("dir"), py::arg("view") = true,
            "Writes the plan folder (as `fcplan plan` does); returns where it went (<dir>-rejected when the "
            "trajectory breaks a limit)");

@@ -119,5 +119,32 @@ class Evaluate(unittest.TestCase):
         self.assertIsNone(plan.photos)
 
 
+class Sorties(unittest.TestCase):
+    def test_a_budget_splits_the_plan_in_the_library_as_on_the_command_line(self):
+        cloud_file = os.path.join(WORK, "cylinder-sorties.xyz")
+        os.makedirs(WORK, exist_ok=True)
+        np.savetxt(cloud_file, cylinder(height=30.0, n_up=60))
+        config = {"scene": {"start_m": [10.0, 0.0, 0.0], "has_ground": False}, "trajectory": {"max_iterations": 30},
+                  "mission": {"flight_budget_s": 60}}
+        plan = fcplan.plan(fcplan.read_cloud(cloud_file), config, evaluate=False)
+        s = plan.sorties
+        self.assertGreaterEqual(len(s["sorties"]), 2)
+        for so in s["sorties"]:
+            self.assertLessEqual(so["duration_s"], 60.0)
+        self.assertEqual(plan.trajectory.shape[0], 0)  # several sorties: no whole-plan trajectory
+        self.assertEqual(plan.violations, [])
+        py_dir = plan.write(fresh("sorties-py"), view=False)
+        cli_dir = fresh("sorties-cli")
+        env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
+        subprocess.run([CLI, "-q", "plan", cloud_file, "--no-view", "--no-eval", "--out", cli_dir, "--set",
+                        "scene.start_m=[10,0,0]", "--set", "scene.has_ground=false", "--set",
+                        "trajectory.max_iterations=30", "--set", "mission.flight_budget_s=60"], check=True, env=env)
+        for k in range(1, len(s["sorties"]) + 1):
+            for name in ("path.csv", "trajectory.csv", "photos.csv"):
+                rel = os.path.join("sorties", f"{k:02d}", name)
+                self.assertTrue(same_bytes(os.path.join(cli_dir, rel), os.path.join(py_dir, rel)), rel)
+        self.assertIsNone(fcplan.plan(cylinder(), trajectory=False, evaluate=False).sorties)
+
+
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1], verbosity=2)

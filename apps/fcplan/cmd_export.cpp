@@ -28,6 +28,7 @@
 #include "fcplan/io/mission/setpoints.hpp"
 #include "fcplan/io/mission/wpml.hpp"
 #include "fcplan/io/output_dir.hpp"
+#include "fcplan/io/sortie_files.hpp"
 
 namespace fcplan::app {
 namespace {
@@ -329,11 +330,63 @@ io::Mission build(const ExportFlags& f, const io::PlanFolder& plan, const io::Ge
   return io::build_follow_mission(plan, path, photos, photos_from, georef, options);
 }
 
+// One flight's mission files in DIR: mission<suffix>.plan|kmz|kml, setpoints<suffix>.csv and
+// mission_check<suffix>.json (suffix "" for a single flight, "_NN" for sortie NN).
+void export_flight(const ExportFlags& f, const io::PlanFolder& plan, const std::string& suffix) {
+  const auto formats = formats_of(f.formats);
+  const io::Georeference georef = georeference(f, plan);
+  const io::MissionOptions options = mission_options(f, plan);
+  const io::Mission mission = build(f, plan, georef, options);
+  check_gimbal(f, mission);
+  spdlog::info("{} waypoints, {} photos; home is {} ({:.2f} m below the start); {}", mission.waypoints.size(),
+               mission.photos.size(), mission.home_from, mission.start_m.z() - mission.home_m.z(), mission.georeference);
+
+  io::MissionLimits limits;
+  limits.acceptance_radius_m = f.acceptance_radius_m;
+  limits.max_height_m = f.max_height_m;
+  limits.max_leg_m = f.max_leg_m;
+  limits.autopilot = io::parse_autopilot(f.autopilot);
+  limits.vehicle = vehicle_limits(plan, options);
+  std::vector<io::MissionCheck> checks;
+  std::set<std::string> printed;
+  fs::path summary_dir = f.dir;
+  for (const auto& format : formats) {
+    const fs::path out = !f.out.empty() ? fs::path(f.out)
+                         : fs::path(f.dir) / ("mission" + suffix + (format == "qgc" ? ".plan" : format == "wpml" ? ".kmz" : ".kml"));
+    if (!f.out.empty()) summary_dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+    const int max_items = f.max_items > 0 ? f.max_items : io::default_max_items(format, limits.autopilot);
+    const Written w = write_format(format, out, mission, plan, f, limits, max_items);
+    checks.push_back(io::check_mission(mission, limits, format, w.items, max_items, w.part_items));
+    const io::MissionCheck& c = checks.back();
+    report(c, printed);
+    spdlog::info("wrote {} ({} {}, {} photos, {:.1f} m, heights {:.1f}..{:.1f} m above home, {} warnings)", w.files,
+                 w.items, format == "qgc" ? "mission items" : "waypoints", c.photos, c.length_m, c.min_height_m,
+                 c.max_height_m, c.warnings.size());
+    spdlog::info("  estimated flight {:.0f} s ({:.0f} s without takeoff and landing; the trajectory takes {})",
+                 c.estimate.total_s(), c.estimate.without_takeoff_landing_s(),
+                 mission.trajectory_time_s ? fmt::format("{:.0f} s", *mission.trajectory_time_s) : "?");
+    for (const auto& s : c.controller_settings) spdlog::info("  set {}", s);
+  }
+  if (plan.trajectory && !f.no_setpoints) {
+    Trajectory trajectory = *plan.trajectory;
+    trajectory.set_pitch_range(std::max(trajectory.pitch_min_rad(), deg2rad(options.gimbal_pitch_min_deg)),
+                               std::min(trajectory.pitch_max_rad(), deg2rad(options.gimbal_pitch_max_deg)));
+    const fs::path setpoints = summary_dir / ("setpoints" + suffix + ".csv");
+    const int rows = io::write_setpoints_csv(setpoints, trajectory, georef, mission.home);
+    spdlog::info("wrote {} ({} setpoints at 20 Hz, plan frame and NED at home, for offboard flight)", setpoints.string(), rows);
+  }
+  const fs::path summary = summary_dir / ("mission_check" + suffix + ".json");
+  io::write_text_file(summary, merged_summary(summary, io::check_to_json(checks, mission), formats));
+  spdlog::info("limit checks and estimates in {}", summary.string());
+  if (!mission.ends_at_home)
+    spdlog::error("the exported mission does NOT return home and does not land (see the warning above)");
+}
+
 int run_export(const ExportFlags& f) {
   const auto formats = formats_of(f.formats);
   if (formats.empty()) throw InputError("--format: give qgc, wpml, kml or all");
   if (!f.out.empty() && formats.size() != 1) throw InputError("--out names one file; export one --format at a time with it");
-  const io::Autopilot autopilot = io::parse_autopilot(f.autopilot);
+  io::parse_autopilot(f.autopilot);
   if (!f.follow.empty()) io::parse_flight_mode(f.follow);
   if (!(f.follow_tolerance_m > 0.0)) throw InputError("--follow-tolerance must be > 0 m");
   if (!(f.acceptance_radius_m > 0.0)) throw InputError("--acceptance-radius must be > 0 m");
@@ -351,52 +404,23 @@ int run_export(const ExportFlags& f) {
                        "(e.g. other limits or preset), or give --force to export it anyway");
     spdlog::warn("--force: exporting a rejected plan: {}", listed);
   }
-  const io::Georeference georef = georeference(f, plan);
-  const io::MissionOptions options = mission_options(f, plan);
-  const io::Mission mission = build(f, plan, georef, options);
-  check_gimbal(f, mission);
-  spdlog::info("{} waypoints, {} photos; home is {} ({:.2f} m below the start); {}", mission.waypoints.size(),
-               mission.photos.size(), mission.home_from, mission.start_m.z() - mission.home_m.z(), mission.georeference);
-
-  io::MissionLimits limits;
-  limits.acceptance_radius_m = f.acceptance_radius_m;
-  limits.max_height_m = f.max_height_m;
-  limits.max_leg_m = f.max_leg_m;
-  limits.autopilot = autopilot;
-  limits.vehicle = vehicle_limits(plan, options);
-  std::vector<io::MissionCheck> checks;
-  std::set<std::string> printed;
-  fs::path summary_dir = f.dir;
-  for (const auto& format : formats) {
-    const fs::path out = !f.out.empty() ? fs::path(f.out)
-                         : fs::path(f.dir) / (format == "qgc" ? "mission.plan" : format == "wpml" ? "mission.kmz" : "mission.kml");
-    if (!f.out.empty()) summary_dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-    const int max_items = f.max_items > 0 ? f.max_items : io::default_max_items(format, autopilot);
-    const Written w = write_format(format, out, mission, plan, f, limits, max_items);
-    checks.push_back(io::check_mission(mission, limits, format, w.items, max_items, w.part_items));
-    const io::MissionCheck& c = checks.back();
-    report(c, printed);
-    spdlog::info("wrote {} ({} {}, {} photos, {:.1f} m, heights {:.1f}..{:.1f} m above home, {} warnings)", w.files,
-                 w.items, format == "qgc" ? "mission items" : "waypoints", c.photos, c.length_m, c.min_height_m,
-                 c.max_height_m, c.warnings.size());
-    spdlog::info("  estimated flight {:.0f} s ({:.0f} s without takeoff and landing; the trajectory takes {})",
-                 c.estimate.total_s(), c.estimate.without_takeoff_landing_s(),
-                 mission.trajectory_time_s ? fmt::format("{:.0f} s", *mission.trajectory_time_s) : "?");
-    for (const auto& s : c.controller_settings) spdlog::info("  set {}", s);
+  // A plan of several sorties (issue 22): one mission per sortie, mission_01, mission_02, ... in the
+  // order sorties.json lists them (by drone, then the order each drone flies them).
+  const fs::path sorties_json = fs::path(f.dir) / "sorties.json";
+  if (!plan.trajectory && fs::exists(sorties_json)) {
+    if (!f.out.empty()) throw InputError("--out names one file; a plan of sorties writes mission_NN files into " + f.dir);
+    std::ifstream in(sorties_json);
+    const nlohmann::json sj = nlohmann::json::parse(in, nullptr, false);
+    if (sj.is_discarded() || !sj.contains("sorties") || !sj["sorties"].is_array())
+      throw InputError(sorties_json.string() + ": not the sorties.json `fcplan plan` writes; re-plan");
+    for (const auto& s : sj["sorties"]) {
+      const std::string nn = io::sortie_dir_name(s.value("id", 0));
+      spdlog::info("sortie {} (drone {}, take-off at {:.1f} s)", nn, s.value("drone", 0), s.value("start_s", 0.0));
+      export_flight(f, io::read_sortie(plan, fs::path(f.dir) / "sorties" / nn), "_" + nn);
+    }
+    return 0;
   }
-  if (plan.trajectory && !f.no_setpoints) {
-    Trajectory trajectory = *plan.trajectory;
-    trajectory.set_pitch_range(std::max(trajectory.pitch_min_rad(), deg2rad(options.gimbal_pitch_min_deg)),
-                               std::min(trajectory.pitch_max_rad(), deg2rad(options.gimbal_pitch_max_deg)));
-    const fs::path setpoints = summary_dir / "setpoints.csv";
-    const int rows = io::write_setpoints_csv(setpoints, trajectory, georef, mission.home);
-    spdlog::info("wrote {} ({} setpoints at 20 Hz, plan frame and NED at home, for offboard flight)", setpoints.string(), rows);
-  }
-  const fs::path summary = summary_dir / "mission_check.json";
-  io::write_text_file(summary, merged_summary(summary, io::check_to_json(checks, mission), formats));
-  spdlog::info("limit checks and estimates in {}", summary.string());
-  if (!mission.ends_at_home)
-    spdlog::error("the exported mission does NOT return home and does not land (see the warning above)");
+  export_flight(f, plan, "");
   return 0;
 }
 

@@ -196,11 +196,26 @@ PlanFolder read_plan_folder(const std::filesystem::path& dir) {
   plan.viewpoints = read_viewpoints_csv((dir / "viewpoints.csv").string());
   plan.path = read_path_csv((dir / "path.csv").string());
   if (fs::exists(dir / "report.json")) read_report(dir / "report.json", plan);
+  read_flight_files(dir, plan);
+  return plan;
+}
+
+void read_flight_files(const std::filesystem::path& dir, PlanFolder& plan) {
+  namespace fs = std::filesystem;
+  plan.trajectory.reset();
+  plan.photos.reset();
   if (fs::exists(dir / "trajectory_pieces.json"))
     plan.trajectory = in_plan_frame(read_trajectory_pieces_json(dir / "trajectory_pieces.json"),
                                     plan.cloud_offset_m.value_or(Vec3::Zero()));
   if (fs::exists(dir / "photos.csv")) plan.photos = read_photos_csv((dir / "photos.csv").string());
-  return plan;
+}
+
+PlanFolder read_sortie(const PlanFolder& plan, const std::filesystem::path& sortie_dir) {
+  PlanFolder s = plan;
+  s.path = read_path_csv((sortie_dir / "path.csv").string());
+  read_flight_files(sortie_dir, s);
+  s.execution_time_s = s.trajectory ? std::optional<double>(s.trajectory->duration_s()) : std::nullopt;
+  return s;
 }
 
 bool plan_in_utm_coordinates(const PlanFolder& plan) {

@@ -54,6 +54,11 @@ struct PlanFolder {
 // Reads DIR/viewpoints.csv, DIR/path.csv and, if present, DIR/report.json, trajectory_pieces.json
 // and photos.csv. Throws InputError naming the file when one is missing or malformed.
 PlanFolder read_plan_folder(const std::filesystem::path& dir);
+// A flight's trajectory_pieces.json and photos.csv from `dir` into `plan` (each reset when absent).
+void read_flight_files(const std::filesystem::path& dir, PlanFolder& plan);
+// One sortie of a plan (issue 22): `plan` with the path, trajectory and photos of `sortie_dir`
+// (DIR/sorties/NN).
+PlanFolder read_sortie(const PlanFolder& plan, const std::filesystem::path& sortie_dir);
 
 // Whether every path and viewpoint position already looks like UTM (easting 100..900 km, northing
 // 0..10000 km): plan files written in the cloud's input frame rather than the recentred local
