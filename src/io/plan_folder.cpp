@@ -206,6 +206,8 @@ json plan_report(const ScenePlan& s, std::size_t points, const PlanSource& sourc
     sj.erase("sorties");
     sj["count"] = plan.sorties->sorties.size();
     sj["time_ms"] = plan.sorties->time_ms;
+    sj["single_flight_ms"] = plan.sorties->single_flight_ms;
+    sj["model_ms"] = plan.sorties->model_ms;
     report["sorties"] = sj;
   }
   report["metrics"] = metrics_json(s.metrics.value_or(eval::Metrics{}));

@@ -32,15 +32,16 @@ Plan run_pipeline(const SurfaceCloud& cloud, const PlannerConfig& config, const 
     plan.trajectory = optimise_trajectory(plan.planning.path, plan.viewpoints.map.inflated, cloud.points,
                                           TrajectoryStageConfig(flight));  // VI, end
     done(PipelineStage::kTrajectory);
-    const SparseOccupancy surface = SparseOccupancy::of_points(cloud.points, *config.scene.map_resolution_m);
-    plan.photos = schedule_photos(timed_flight(*plan.trajectory, plan.planning.path), surface, CaptureStageConfig(config));
-    done(PipelineStage::kPhotos);
+    // Split into several sorties, the single flight takes no photos: each sortie takes its own.
+    if (!config.mission.split() || fits_one_flight(plan.trajectory->execution_time_s, config)) {
+      const SparseOccupancy surface = SparseOccupancy::of_points(cloud.points, *config.scene.map_resolution_m);
+      plan.photos =
+          schedule_photos(timed_flight(*plan.trajectory, plan.planning.path), surface, CaptureStageConfig(config));
+      done(PipelineStage::kPhotos);
+    }
     if (config.mission.split()) {
       plan.sorties = plan_sorties(plan, cloud.points, flight);
-      if (plan.sorties->sorties.size() > 1) {
-        plan.trajectory.reset();
-        plan.photos.reset();
-      }
+      if (plan.sorties->sorties.size() > 1) plan.trajectory.reset();
       done(PipelineStage::kSorties);
     }
   }

@@ -50,11 +50,16 @@ struct Piece {
 };
 
 // The estimates the split works on: when the single flight passes each viewpoint, and each
-// home's legs to every viewpoint (rest to rest along the planner's safe leg).
+// home's legs to every viewpoint (rest to rest, along the straight leg where it is free, else
+// along it still: a lower bound, which the sorties' own checked flights correct).
+// Positions are those of a rotation of the closed single flight (the split may begin anywhere in
+// it, at a subspace boundary): `order` gives the viewpoint at each.
 struct SplitModel {
-  std::vector<double> pass_s;               // per viewpoint (flight order)
-  std::vector<std::vector<double>> home_s;  // per drone, per viewpoint
-  std::vector<int> subspace;                // per viewpoint
+  std::vector<int> order;                   // per position, the viewpoint (flight order rotated)
+  std::vector<double> pass_s;               // per position
+  std::vector<std::vector<double>> home_s;  // per drone, per position
+  std::vector<int> subspace;                // per position
+  double tour_s = 0.0;                      // the closed single flight's duration
 
   int size() const { return static_cast<int>(pass_s.size()); }
   double estimate(int first, int last, int drone) const {
@@ -81,13 +86,15 @@ SplitModel split_model(const Plan& plan, const std::vector<Vec3>& homes, const P
     if (v >= 0 && v < n && m.pass_s[v] < 0.0) m.pass_s[v] = times[w];
   }
   for (int v = 1; v < n; ++v) m.pass_s[v] = std::max(m.pass_s[v], m.pass_s[v - 1]);
+  for (int v = 0; v < n; ++v) m.order.push_back(v);
+  m.tour_s = plan.trajectory->execution_time_s;
   for (const Viewpoint& v : vps) m.subspace.push_back(v.subspace);
   const SafeSpace space(plan.viewpoints.map, config.scene.flight_floor_m());
   for (const Vec3& home : homes) {
     LegCache legs(space, vps, home, config.limits);
     LegCache::Pairs pairs;
     for (int v = 0; v < n; ++v) pairs.emplace_back(kStart, v);
-    legs.search(pairs);
+    legs.check(pairs);  // a blocked leg keeps its straight length, a lower bound: the split's check catches it
     std::vector<double> h(static_cast<std::size_t>(n));
     for (int v = 0; v < n; ++v)
       h[v] = std::max(rest_to_rest_s(legs.length(kStart, v), config.limits), legs.cost(kStart, v));
@@ -96,7 +103,24 @@ SplitModel split_model(const Plan& plan, const std::vector<Vec3>& homes, const P
   return m;
 }
 
-// The cuts of viewpoints [first, last) into pieces of at most `cap_s` each (estimated) that
+// The model with position r first: the flight from there round to r - 1, through home between the
+// last viewpoint and the first (which takes the single flight's time from the one to home and on).
+SplitModel rotated(const SplitModel& m, int r) {
+  const int n = m.size();
+  SplitModel out;
+  out.tour_s = m.tour_s;
+  out.home_s.resize(m.home_s.size());
+  for (int i = 0; i < n; ++i) {
+    const int j = (r + i) % n;
+    out.order.push_back(m.order[j]);
+    out.pass_s.push_back(m.pass_s[j] + (j < r ? m.tour_s : 0.0));
+    out.subspace.push_back(m.subspace[j]);
+    for (std::size_t d = 0; d < m.home_s.size(); ++d) out.home_s[d].push_back(m.home_s[d][j]);
+  }
+  return out;
+}
+
+// The cuts of positions [first, last) into pieces of at most `cap_s` each (estimated) that
 // minimise the summed estimate plus kInsideSubspaceCut per cut inside a subspace; exact for the
 // order (dynamic programming over the cut positions). A viewpoint whose own round trip exceeds the
 // cap becomes a piece of its own.
@@ -150,41 +174,88 @@ std::vector<double> estimates_of(const std::vector<Piece>& pieces) {
   return out;
 }
 
-// The first split: under the budget for one drone; for several, the cap whose split has the
-// shortest estimated makespan (then the smallest total).
-std::vector<Piece> first_split(const SplitModel& m, const PlannerConfig& config, bool one_home) {
+struct Split {
+  std::vector<Piece> pieces;
+  double makespan_s = std::numeric_limits<double>::infinity(), total_s = 0.0;  // estimated
+  bool better_than(const Split& o) const {
+    return makespan_s < o.makespan_s - 1e-9 || (makespan_s < o.makespan_s + 1e-9 && total_s < o.total_s);
+  }
+};
+
+Split scored(std::vector<Piece> pieces, int drones, bool one_home) {
+  Split s;
+  const std::vector<double> e = estimates_of(pieces);
+  s.makespan_s = assign(pieces, drones, one_home, e);
+  for (double x : e) s.total_s += x;
+  s.pieces = std::move(pieces);
+  return s;
+}
+
+// The split of one rotation: under the budget for one drone; for several, the cap whose split has
+// the shortest estimated makespan (then the smallest total).
+Split split_rotation(const SplitModel& model, const PlannerConfig& config, bool one_home) {
+  const SplitModel& m = model;
   const double budget = config.mission.flight_budget_s;
   const int drones = config.mission.drones;
-  if (drones == 1) return split(m, 0, m.size(), budget);
+  if (drones == 1) {
+    Split s = scored(split(m, 0, m.size(), budget), 1, one_home);
+    s.makespan_s = 0.0;  // one drone: the total alone
+    return s;
+  }
   double lo = 0.0;
   for (int v = 0; v < m.size(); ++v) lo = std::max(lo, m.estimate(v, v + 1, m.nearest_drone(v, v + 1)));
   double hi = m.estimate(0, m.size(), 0);
   if (budget > 0.0) hi = std::min(hi, budget);
   lo = std::min(lo, hi);
-  std::vector<Piece> best;
-  double best_makespan = std::numeric_limits<double>::infinity(), best_total = 0.0;
+  // Consecutive pieces on one drone are one sortie when that fits: it saves the legs home between.
+  const auto merge_on_drones = [&](std::vector<Piece>& pieces) {
+    for (std::size_t i = 0; i + 1 < pieces.size();) {
+      Piece joined{pieces[i].first, pieces[i + 1].last, pieces[i].drone, 0.0};
+      joined.estimate_s = m.estimate(joined.first, joined.last, joined.drone);
+      if (pieces[i].drone != pieces[i + 1].drone || (budget > 0.0 && joined.estimate_s > budget)) {
+        ++i;
+        continue;
+      }
+      pieces[i] = joined;
+      pieces.erase(pieces.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+    }
+  };
+  Split best;
   for (int k = 0; k <= kCapSteps; ++k) {
     const double cap = lo * std::pow(hi / lo, static_cast<double>(k) / kCapSteps);
     std::vector<Piece> pieces = split(m, 0, m.size(), cap);
-    const std::vector<double> e = estimates_of(pieces);
-    const double makespan = assign(pieces, drones, one_home, e);
-    double total = 0.0;
-    for (double x : e) total += x;
-    if (makespan < best_makespan - 1e-9 || (makespan < best_makespan + 1e-9 && total < best_total)) {
-      best_makespan = makespan;
-      best_total = total;
-      best = std::move(pieces);
-    }
+    assign(pieces, drones, one_home, estimates_of(pieces));
+    merge_on_drones(pieces);
+    Split s = scored(std::move(pieces), drones, one_home);
+    if (s.better_than(best)) best = std::move(s);
   }
   return best;
 }
 
+// The best split over the rotations that begin at a subspace boundary of the closed single flight
+// (and the flight's own first viewpoint); `model` becomes the rotation chosen.
+std::vector<Piece> first_split(SplitModel& model, const PlannerConfig& config, bool one_home) {
+  Split best;
+  SplitModel chosen;
+  for (int r = 0; r < model.size(); ++r) {
+    if (r > 0 && model.subspace[r] == model.subspace[r - 1]) continue;
+    SplitModel m = rotated(model, r);
+    Split s = split_rotation(m, config, one_home);
+    if (s.better_than(best)) {
+      best = std::move(s);
+      chosen = std::move(m);
+    }
+  }
+  model = std::move(chosen);
+  return best.pieces;
+}
+
 // The piece flown: planned again from its drone's home to home over its viewpoints, optimised,
 // checked, photographed.
-Sortie fly(const Piece& piece, const Plan& plan, const std::vector<Vec3>& homes, const std::vector<Vec3>& cloud,
-           const SparseOccupancy& surface, const PlannerConfig& config) {
-  const auto& vps = plan.viewpoints.viewpoints;
-  std::vector<Viewpoint> subset(vps.begin() + piece.first, vps.begin() + piece.last);
+Sortie fly(const Piece& piece, const SplitModel& model, const Plan& plan, const std::vector<Vec3>& homes,
+           const std::vector<Vec3>& cloud, const SparseOccupancy& surface, const PlannerConfig& config) {
+  std::vector<Viewpoint> subset;
+  for (int i = piece.first; i < piece.last; ++i) subset.push_back(plan.viewpoints.viewpoints[model.order[i]]);
   PlanningStageConfig pc(config);
   pc.scene.start_m = homes[piece.drone];
   pc.planning.return_home = true;
@@ -193,7 +264,7 @@ Sortie fly(const Piece& piece, const Plan& plan, const std::vector<Vec3>& homes,
   s.planning = plan_coverage_path(subset, plan.decomposition.skeleton, plan.viewpoints.map, pc);
   for (Waypoint& w : s.planning.path.waypoints)
     if (w.viewpoint >= 0) {
-      w.viewpoint += piece.first;
+      w.viewpoint = model.order[piece.first + w.viewpoint];
       s.viewpoints.push_back(w.viewpoint);
     }
   TrajectoryStageConfig tc(config);
@@ -204,6 +275,10 @@ Sortie fly(const Piece& piece, const Plan& plan, const std::vector<Vec3>& homes,
 }
 
 }  // namespace
+
+bool fits_one_flight(double flight_s, const PlannerConfig& config) {
+  return config.mission.drones == 1 && flight_s <= config.mission.flight_budget_s;
+}
 
 Vec3 mission_home(const PlannerConfig& config, int drone) { return homes_of(config).at(static_cast<std::size_t>(drone)); }
 
@@ -256,11 +331,12 @@ SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const 
   SortiePlan out;
   out.homes_m = homes_of(config);
   out.one_flight_s = plan.trajectory->execution_time_s;
+  out.single_flight_ms = plan.trajectory->time_ms + plan.trajectory->check_ms;
   const double budget = config.mission.flight_budget_s;
   const int drones = config.mission.drones;
   const bool one_home = config.mission.homes_m.empty();
 
-  if (drones == 1 && out.one_flight_s <= budget) {  // the single flight fits: it is the one sortie
+  if (fits_one_flight(out.one_flight_s, config)) {  // the single flight is the one sortie
     Sortie s;
     s.planning = plan.planning;
     s.trajectory = *plan.trajectory;
@@ -269,14 +345,15 @@ SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const 
       if (w.viewpoint >= 0) s.viewpoints.push_back(w.viewpoint);
     out.sorties.push_back(std::move(s));
   } else {
-    const SplitModel model = split_model(plan, out.homes_m, config);
+    SplitModel model = split_model(plan, out.homes_m, config);
+    out.model_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     const SparseOccupancy surface = SparseOccupancy::of_points(cloud, *config.scene.map_resolution_m);
     std::vector<Piece> pieces = first_split(model, config, one_home);
     std::vector<Sortie> flown(pieces.size());
     std::vector<char> done(pieces.size(), 0);
     for (int round = 0;; ++round) {
       tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t i) {
-        if (!done[i]) flown[i] = fly(pieces[i], plan, out.homes_m, cloud, surface, config);
+        if (!done[i]) flown[i] = fly(pieces[i], model, plan, out.homes_m, cloud, surface, config);
       });
       std::fill(done.begin(), done.end(), 1);
       std::vector<Piece> next_pieces;
@@ -294,7 +371,8 @@ SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const 
         if (pieces[i].last - pieces[i].first == 1 || round == kResplitRounds) {
           std::ostringstream m;
           m << std::fixed << std::setprecision(1) << "mission.flight_budget_s = " << budget
-            << " s: the sortie over viewpoints " << pieces[i].first << ".." << pieces[i].last - 1 << " needs " << d
+            << " s: the sortie over " << pieces[i].last - pieces[i].first << " viewpoint(s) from viewpoint "
+            << model.order[pieces[i].first] << " needs " << d
             << " s when flown; raise mission.flight_budget_s";
           throw PlanningError(m.str());
         }

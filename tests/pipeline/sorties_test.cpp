@@ -151,6 +151,23 @@ TEST(Sorties, TwoFarTowersAndTwoDronesGiveOneTowerEach) {
   EXPECT_LT(sp.makespan_s, 0.75 * sp.one_flight_s);
 }
 
+// With one home beside each tower, each drone flies the tower beside its home.
+TEST(Sorties, OneHomePerDroneFliesTheTowerBesideIt) {
+  const std::vector<scenes::Tube> towers{{Vec3(-30, 0, 0), Vec3(-30, 0, 12), 1.5}, {Vec3(30, 0, 0), Vec3(30, 0, 12), 1.5}};
+  PlannerConfig config = closed_config(Vec3(0, -12, 0));
+  config.mission.drones = 2;
+  config.mission.homes_m = {{30, -12, 0}, {-30, -12, 0}};  // drone 1 by the +x tower, drone 2 by the -x one
+  const std::vector<Vec3> points = scenes::sample_tubes(towers, 0.25);
+  const ScenePlan s = plan_scene(cloud_of(points), config, quick());
+  expect_sorties_fit(s, points, 0.0);
+  const SortiePlan& sp = *s.plan.sorties;
+  ASSERT_EQ(sp.sorties.size(), 2u);
+  for (const Sortie& so : sp.sorties)
+    for (int v : so.viewpoints)
+      EXPECT_EQ(s.plan.viewpoints.viewpoints[v].pose.position.x() > 0.0, so.drone == 0) << "drone " << so.drone;
+  EXPECT_EQ(sp.waits_s, 0.0);  // far apart all the time
+}
+
 // A straight flight from a to b at constant speed, `duration_s` long.
 Trajectory straight(const Vec3& a, const Vec3& b, double duration_s) {
   TrajectoryPiece p;

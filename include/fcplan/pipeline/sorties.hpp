@@ -62,7 +62,9 @@ struct SortiePlan {
   double min_separation_t_s = 0.0;
   double waits_s = 0.0;              // take-off delays added for separation, summed
   int resplits = 0;                  // sorties split again because their checked flight exceeded B
-  double time_ms = 0.0;
+  double time_ms = 0.0;               // the split, the sorties' planning, trajectories, photos, schedule
+  double model_ms = 0.0;              // of time_ms: the estimates the split works on (the home legs)
+  double single_flight_ms = 0.0;      // the single flight's trajectory and its checks, which the split needs
 };
 
 // Refuses, before planning, a budget shorter than the round trip from the nearest home to the
@@ -71,8 +73,11 @@ struct SortiePlan {
 void check_flight_budget(const std::vector<Viewpoint>& viewpoints, const PlannerConfig& config,
                          const Vec3& input_offset_m = Vec3::Zero());
 
+// Whether a single flight of `flight_s` is the plan's one sortie (one drone, within the budget).
+bool fits_one_flight(double flight_s, const PlannerConfig& config);
+
 // The sorties of `plan` (its planning and trajectory the single flight, closed, from the home;
-// its viewpoints in flight order). `cloud` for the clearance check and the photos.
+// its viewpoints in flight order; its photos when that flight fits, fits_one_flight). `cloud` for the clearance check and the photos.
 SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const PlannerConfig& config);
 
 // Drone `drone`'s home: mission.homes_m[drone], else mission.home_m, else scene.start_m.
