@@ -159,6 +159,21 @@ def main():
             f"{r['total_s']:.1f} s ({r['total_s'] / single:.2f}x) | {r['makespan_s']:.1f} s ({r['makespan_s'] / single:.2f}x) | "
             f"{r['lower_bound_s']:.1f} s ({100 * (gap_base / r['lower_bound_s'] - 1):.1f} %) | {r['waits_s']:.1f} s | "
             f"{r['compute_ratio']:.2f}x | {r['wall_ms']:.0f} ({r['wall_ratio']:.2f}x) |")
+    md += ["", "Targets (issue 22), from the figures above:"]
+    for r in results:
+        single, b = r["one_exec_s"], r["case"]["budget"]
+        checks = []
+        if b:
+            checks += [(f"every sortie <= {b:.0f} s", r["longest_s"] <= b), ("ends within 0.5 m of home", r["worst_end_m"] <= 0.5),
+                       ("total flight <= 1.25x single", r["total_s"] <= 1.25 * single)]
+        else:
+            checks += [("makespan <= 0.40x single", r["makespan_s"] <= 0.40 * single),
+                       ("separation >= 5 m", r["min_sep"] >= 5.0)]
+        checks += [("union coverage >= single - 0.3", r["cov"] >= r["one_cov"] - 0.3),
+                   ("compute <= 2x single (noisy)", r["compute_ratio"] <= 2.0)]
+        md.append(f"- {r['case']['name']}: " + "; ".join(f"{n} {'met' if ok else 'NOT met'}" for n, ok in checks))
+    md += ["", "The flight times, coverage, separation and sortie counts are deterministic (the same in every run); "
+           "only the milliseconds and their ratios vary with the machine's load."]
     md += ["", "Single flights: " + "; ".join(
         f"{r['case']['scene']} {r['one_exec_s']:.1f} s (closed {r['one_closed_s']:.1f} s), {r['one_wall_ms']:.0f} ms wall"
         for r in results) + ".", "", END]

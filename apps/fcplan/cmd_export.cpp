@@ -331,8 +331,10 @@ io::Mission build(const ExportFlags& f, const io::PlanFolder& plan, const io::Ge
 }
 
 // One flight's mission files in DIR: mission<suffix>.plan|kmz|kml, setpoints<suffix>.csv and
-// mission_check<suffix>.json (suffix "" for a single flight, "_NN" for sortie NN).
-void export_flight(const ExportFlags& f, const io::PlanFolder& plan, const std::string& suffix) {
+// mission_check<suffix>.json (suffix "" for a single flight, "_NN" for sortie NN). Returns the
+// longest of the formats' estimated flights, takeoff and landing included.
+double export_flight(const ExportFlags& f, const io::PlanFolder& plan, const std::string& suffix) {
+  double longest_s = 0.0;
   const auto formats = formats_of(f.formats);
   const io::Georeference georef = georeference(f, plan);
   const io::MissionOptions options = mission_options(f, plan);
@@ -358,6 +360,7 @@ void export_flight(const ExportFlags& f, const io::PlanFolder& plan, const std::
     const Written w = write_format(format, out, mission, plan, f, limits, max_items);
     checks.push_back(io::check_mission(mission, limits, format, w.items, max_items, w.part_items));
     const io::MissionCheck& c = checks.back();
+    longest_s = std::max(longest_s, c.estimate.total_s());
     report(c, printed);
     spdlog::info("wrote {} ({} {}, {} photos, {:.1f} m, heights {:.1f}..{:.1f} m above home, {} warnings)", w.files,
                  w.items, format == "qgc" ? "mission items" : "waypoints", c.photos, c.length_m, c.min_height_m,
@@ -380,6 +383,7 @@ void export_flight(const ExportFlags& f, const io::PlanFolder& plan, const std::
   spdlog::info("limit checks and estimates in {}", summary.string());
   if (!mission.ends_at_home)
     spdlog::error("the exported mission does NOT return home and does not land (see the warning above)");
+  return longest_s;
 }
 
 int run_export(const ExportFlags& f) {
@@ -416,7 +420,13 @@ int run_export(const ExportFlags& f) {
     for (const auto& s : sj["sorties"]) {
       const std::string nn = io::sortie_dir_name(s.value("id", 0));
       spdlog::info("sortie {} (drone {}, take-off at {:.1f} s)", nn, s.value("drone", 0), s.value("start_s", 0.0));
-      export_flight(f, io::read_sortie(plan, fs::path(f.dir) / "sorties" / nn), "_" + nn);
+      const double estimate_s = export_flight(f, io::read_sortie(plan, fs::path(f.dir) / "sorties" / nn), "_" + nn);
+      // The budget holds the trajectory; a mission flown through waypoints takes longer.
+      if (const double budget = sj.value("flight_budget_s", 0.0); budget > 0.0 && estimate_s > budget)
+        spdlog::warn("sortie {}: its mission is estimated at {:.0f} s, over mission.flight_budget_s = {:.0f} s (its "
+                     "trajectory takes {:.0f} s): keep the battery's reserve for it, fly the trajectory offboard "
+                     "(setpoints_{}.csv), or re-plan with a smaller budget",
+                     nn, estimate_s, budget, s.value("duration_s", 0.0), nn);
     }
     return 0;
   }

@@ -21,7 +21,8 @@ namespace fcplan {
 struct Plan;
 
 // The stages of run_pipeline, in order.
-// kSorties only when the config splits the flight (mission.flight_budget_s, mission.drones).
+// kSorties only when the config splits the flight (mission.flight_budget_s, mission.drones); then
+// kPhotos only when the single flight is the one sortie (each of several takes its own photos).
 enum class PipelineStage { kDecomposition, kViewpoints, kPlanning, kTrajectory, kPhotos, kSorties };
 
 struct PipelineOptions {
