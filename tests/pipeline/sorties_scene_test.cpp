@@ -1,0 +1,39 @@
+// Sorties on a benchmark scene (issue 22): on Christ with a 60 s budget the split's estimates are
+// optimistic for some sorties, whose checked flights then exceed the budget; those are split again
+// until every sortie's checked flight fits.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "fcplan/io/cloud_io.hpp"
+#include "fcplan/io/config_file.hpp"
+#include "fcplan/pipeline/plan_scene.hpp"
+#include "test_support.hpp"
+
+namespace fcplan {
+namespace {
+
+TEST(SortiesScene, ASortieOverTheBudgetWhenFlownIsSplitAgainUntilAllFit) {
+  if (!test::require_shared("scenes/christ_full.pcd")) return;
+  PlannerConfig config;
+  io::apply_config_file(config, (test::source_dir() / "configs" / "christ.yaml").string());
+  config.mission.flight_budget_s = 60.0;
+  const auto input = io::read_cloud((test::shared_dir() / "scenes" / "christ_full.pcd").string());
+  SceneOptions o;
+  o.evaluate = false;
+  const ScenePlan s = plan_scene(input.cloud, config, o);
+  ASSERT_TRUE(s.plan.sorties);
+  const SortiePlan& sp = *s.plan.sorties;
+  EXPECT_GE(sp.resplits, 1);  // the path this test is for
+  std::set<int> visited;
+  for (const Sortie& so : sp.sorties) {
+    EXPECT_LE(so.duration_s(), 60.0);
+    EXPECT_TRUE(so.trajectory.violations.empty());
+    for (int v : so.viewpoints) EXPECT_TRUE(visited.insert(v).second) << "viewpoint " << v << " flown twice";
+  }
+  EXPECT_EQ(visited.size(), s.plan.viewpoints.viewpoints.size());
+  EXPECT_GE(static_cast<int>(sp.sorties.size()), sp.lower_bound_sorties);
+}
+
+}  // namespace
+}  // namespace fcplan
