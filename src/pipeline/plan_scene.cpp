@@ -13,32 +13,31 @@ namespace fcplan {
 namespace {
 
 // A start far from the structure is a start in another frame (the local one, say, for a UTM
-// cloud): its first leg would be searched over a grid kilometres wide, for minutes.
-void check_start_near(const ScenePlan& s) {
-  const Vec3 start = *s.local_config.scene.start_m;
+// cloud): its first leg would be searched over a grid kilometres wide, for minutes. `field` names
+// the position (scene.start_m, or a sortie's home).
+void check_start_near(const ScenePlan& s, const Vec3& start, const std::string& field) {
   const Vec3 outside = (s.bounds.min - start).cwiseMax(start - s.bounds.max).cwiseMax(Vec3::Zero());
   const double far = std::max(2000.0, 20.0 * s.bounds.extent().maxCoeff());
   if (outside.norm() <= far) return;
   std::ostringstream m;
   const Vec3 in = s.frame.to_input(start), lo = s.frame.to_input(s.bounds.min), hi = s.frame.to_input(s.bounds.max);
-  m << std::fixed << std::setprecision(1) << "scene.start_m = [" << in.x() << ", " << in.y() << ", " << in.z()
+  m << std::fixed << std::setprecision(1) << field << " = [" << in.x() << ", " << in.y() << ", " << in.z()
     << "] is " << outside.norm() / 1000.0 << " km from the structure (bounds [" << lo.x() << ", " << lo.y() << ", "
     << lo.z() << "] .. [" << hi.x() << ", " << hi.y() << ", " << hi.z()
-    << "]); set scene.start_m to the take-off point, in the cloud's own frame";
+    << "]); set " << field << " to the take-off point, in the cloud's own frame";
   throw ConfigError({m.str()});
 }
 
 // A start in forbidden space could never take off: refused before any work, naming the limit.
-void check_start_airspace(const ScenePlan& s) {
+void check_start_airspace(const ScenePlan& s, const Vec3& start, const std::string& field) {
   const PlannerConfig& c = s.local_config;
   if (c.airspace.empty()) return;
-  const Vec3 start = *c.scene.start_m;
   std::string limit;
-  const double margin = airspace_margin_m(c.airspace, start, start.z(), &limit);
+  const double margin = airspace_margin_m(c.airspace, start, c.scene.start_m->z(), &limit);
   if (margin >= c.scene.drone_radius_m) return;
   const Vec3 in = s.frame.to_input(start);
   std::ostringstream m;
-  m << std::fixed << std::setprecision(2) << "scene.start_m = [" << in.x() << ", " << in.y() << ", " << in.z() << "] ";
+  m << std::fixed << std::setprecision(2) << field << " = [" << in.x() << ", " << in.y() << ", " << in.z() << "] ";
   if (margin >= 0.0)
     m << "is " << margin << " m from " << limit << ", closer than scene.drone_radius_m = " << c.scene.drone_radius_m;
   else if (limit == "airspace.fence_m")
@@ -47,6 +46,18 @@ void check_start_airspace(const ScenePlan& s) {
     m << "lies inside " << limit << " (" << -margin << " m deep)";
   m << "; move the start (the take-off point) into the allowed airspace, or change the limit";
   throw ConfigError({m.str()});
+}
+
+// The take-off points: scene.start_m, and with sorties each drone's home (mission.home_m, homes_m).
+std::vector<std::pair<Vec3, std::string>> take_off_points(const PlannerConfig& c) {
+  std::vector<std::pair<Vec3, std::string>> out;
+  if (c.scene.start_m) out.emplace_back(*c.scene.start_m, "scene.start_m");
+  if (!c.mission.split()) return out;
+  if (c.mission.home_m) out.emplace_back(*c.mission.home_m, "mission.home_m");
+  for (std::size_t k = 0; k < c.mission.homes_m.size(); ++k)
+    out.emplace_back(Vec3(c.mission.homes_m[k][0], c.mission.homes_m[k][1], c.mission.homes_m[k][2]),
+                     "mission.homes_m[" + std::to_string(k) + "]");
+  return out;
 }
 
 std::vector<Vec3> shifted(const std::vector<Vec3>& pts, const Vec3& offset) {
@@ -108,8 +119,10 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
   s.camera_overrides = std::move(camera.overrides);
   for (DerivedValue& d : fit_defaults_to_scene(s.local_config, s.bounds, s.spacing_m, s.frame)) s.derived.push_back(std::move(d));
   s.local_config.validate();  // the derived values against the ones the user set
-  if (s.local_config.scene.start_m) check_start_near(s);
-  check_start_airspace(s);
+  for (const auto& [p, field] : take_off_points(s.local_config)) {
+    check_start_near(s, p, field);
+    check_start_airspace(s, p, field);
+  }
   // What the run used, in the input frame: `fcplan plan CLOUD -c <plan>/config.yaml` plans the same.
   s.config = s.frame.to_input(s.local_config);
   if (options.on_setup) options.on_setup(s);

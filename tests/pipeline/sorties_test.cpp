@@ -198,6 +198,22 @@ TEST(Separation, TwoCrossingDronesAreKeptApart) {
   EXPECT_NEAR(apart.waits_s, apart.start_s[1], 1e-9);
 }
 
+TEST(Sorties, AHomeInForbiddenAirspaceIsRefusedByName) {
+  const auto scene = scenes::cylinder();
+  PlannerConfig config = closed_config(scene.start_m);
+  config.mission.drones = 2;
+  config.mission.homes_m = {{scene.start_m.x(), scene.start_m.y(), scene.start_m.z()}, {-11.5, 0, 0}};
+  config.airspace.keep_out_boxes_m = {{-13.0, -2.0, -1.0, -10.0, 2.0, 5.0}};
+  try {
+    plan_scene(cloud_of(scene.points), config, quick());
+    FAIL() << "a home inside a keep-out box was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("mission.homes_m[1] = [-11.50, 0.00, 0.00] lies inside airspace.keep_out_boxes_m"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Sorties, HomesMustMatchTheDrones) {
   PlannerConfig config = test::paper_config();
   config.mission.drones = 3;
