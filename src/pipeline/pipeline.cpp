@@ -19,6 +19,7 @@ Plan run_pipeline(const SurfaceCloud& cloud, const PlannerConfig& config, const 
   // Sorties start and end at home: the single flight they are cut from is closed, from there.
   PlannerConfig flight = config;
   if (config.mission.split()) {
+    check_homes(plan.viewpoints.map, config, options.input_offset_m);
     check_flight_budget(plan.viewpoints.viewpoints, config, options.input_offset_m);
     flight.planning.return_home = true;
     flight.scene.start_m = mission_home(config);

@@ -276,6 +276,22 @@ Sortie fly(const Piece& piece, const SplitModel& model, const Plan& plan, const 
 
 }  // namespace
 
+void check_homes(const VoxelMap& map, const PlannerConfig& config, const Vec3& input_offset_m) {
+  std::vector<std::pair<Vec3, std::string>> homes;
+  if (config.mission.home_m) homes.emplace_back(*config.mission.home_m, "mission.home_m");
+  for (std::size_t k = 0; k < config.mission.homes_m.size(); ++k) {
+    const auto& h = config.mission.homes_m[k];
+    homes.emplace_back(Vec3(h[0], h[1], h[2]), "mission.homes_m[" + std::to_string(k) + "]");
+  }
+  if (homes.empty()) return;  // scene.start_m: the planner checks it
+  const SafeSpace space(map, config.scene.flight_floor_m());
+  for (const auto& [home, field] : homes)
+    if (space.blocked(home))
+      throw PlanningError(field + " = " + position_text(home + input_offset_m) +
+                          " lies inside the structure or within the drone radius of its surface; set " + field +
+                          " to a take-off point in the open, outside the structure");
+}
+
 bool fits_one_flight(double flight_s, const PlannerConfig& config) {
   return config.mission.drones == 1 && flight_s <= config.mission.flight_budget_s;
 }

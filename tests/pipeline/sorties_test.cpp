@@ -214,6 +214,20 @@ TEST(Sorties, AHomeInForbiddenAirspaceIsRefusedByName) {
   }
 }
 
+TEST(Sorties, AHomeInsideTheStructureIsRefusedByName) {
+  const auto scene = scenes::cylinder();
+  PlannerConfig config = closed_config(scene.start_m);
+  config.mission.flight_budget_s = 1000.0;
+  config.mission.home_m = Vec3(0, 0, 8);  // on the cylinder's axis
+  try {
+    plan_scene(cloud_of(scene.points), config, quick());
+    FAIL() << "a home inside the cylinder was accepted";
+  } catch (const PlanningError& e) {
+    EXPECT_NE(std::string(e.what()).find("mission.home_m = (0.0, 0.0, 8.0) lies inside the structure"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Sorties, HomesMustMatchTheDrones) {
   PlannerConfig config = test::paper_config();
   config.mission.drones = 3;

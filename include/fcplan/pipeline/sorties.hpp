@@ -80,6 +80,11 @@ bool fits_one_flight(double flight_s, const PlannerConfig& config);
 // its viewpoints in flight order; its photos when that flight fits, fits_one_flight). `cloud` for the clearance check and the photos.
 SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const PlannerConfig& config);
 
+// Refuses, before planning, a mission home (mission.home_m, mission.homes_m) inside the structure
+// or within the drone radius of it: PlanningError naming the field and its position (shifted by
+// `input_offset_m`).
+void check_homes(const VoxelMap& map, const PlannerConfig& config, const Vec3& input_offset_m = Vec3::Zero());
+
 // Drone `drone`'s home: mission.homes_m[drone], else mission.home_m, else scene.start_m.
 Vec3 mission_home(const PlannerConfig& config, int drone = 0);
 
