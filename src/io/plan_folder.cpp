@@ -130,6 +130,21 @@ json airspace_report(const ScenePlan& s) {
   return out;
 }
 
+// Why the evaluation points no viewpoint sees are unseen (pipeline/unseen_reasons.hpp), and the
+// viewpoint stage's own account by surface unit (map voxels) beside it.
+json unseen_json(const ScenePlan& s) {
+  const ViewpointResult& vr = s.plan.viewpoints;
+  json out = {{"basis", s.unseen ? "evaluation points" : "not evaluated"}};
+  if (s.unseen) {
+    out["total"] = s.unseen->unseen();
+    for (int r = 0; r < kUnseenCauses; ++r) out[unseen_cause_name(static_cast<UnseenCause>(r))] = s.unseen->count[r];
+    out["time_ms"] = s.unseen->time_ms;
+  }
+  out["units"] = {{"occluded", vr.unseen_occluded}, {"gimbal", vr.unseen_gimbal}, {"internal", vr.unseen_internal},
+                  {"airspace", vr.unseen_airspace}};
+  return out;
+}
+
 }  // namespace
 
 json plan_report(const ScenePlan& s, std::size_t points, const PlanSource& source) {
@@ -165,8 +180,8 @@ json plan_report(const ScenePlan& s, std::size_t points, const PlanSource& sourc
                       {"viewpoints_per_subspace", vr.count_per_subspace},
                       {"waypoints", plan.path().waypoints.size()}};
   report["viewpoint_steps"] = viewpoint_steps_json(vr);
-  report["unseen"] = {{"occluded", vr.unseen_occluded}, {"gimbal", vr.unseen_gimbal}, {"internal", vr.unseen_internal},
-                      {"airspace", vr.unseen_airspace}};
+  report["unseen"] = unseen_json(s);
+  report["coverable_coverage"] = s.unseen ? json(s.unseen->coverable_coverage()) : json(nullptr);
   if (!s.config.airspace.empty()) report["airspace"] = airspace_report(s);
   if (const auto& f = s.shortfall)
     report["coverage_shortfall"] = {{"coverage_pct", f->coverage_pct}, {"target_pct", f->target_pct},

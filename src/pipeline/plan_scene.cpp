@@ -107,6 +107,7 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
     s.eval_points = pts.size();
     s.metrics = eval::evaluate(pts, trajectory_poses(s.plan), viewpoint_poses(s.plan), EvalStageConfig(s.local_config));
     if (s.plan.photos) s.capture = eval::capture_metrics(pts, photo_poses(s.plan), EvalStageConfig(s.local_config));
+    s.unseen = classify_unseen(pts, viewpoint_poses(s.plan), cloud.points, s.plan.viewpoints.map, s.local_config);
     s.eval_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   const ViewpointResult& vr = s.plan.viewpoints;

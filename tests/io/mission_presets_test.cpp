@@ -166,7 +166,9 @@ void expect_targets(const std::string& scene, const std::string& cloud_file, con
        estimate(read_json(dir / "path" / "mission_check.json"), "qgc")},
       {"wpml", estimate(follow, "wpml"), estimate(read_json(dir / "path-wpml" / "mission_check.json"), "wpml")}};
   for (const auto& [name, follow_s, path_s] : modes) {
-    if (name != "ardupilot") EXPECT_LE(follow_s, 1.10 * trajectory) << scene << " " << name;
+    if (name != "ardupilot") {
+      EXPECT_LE(follow_s, 1.10 * trajectory) << scene << " " << name;
+    }
     EXPECT_LE(follow_s, 0.75 * path_s) << scene << " " << name;
     std::printf("MissionPresets: %s %s: trajectory %.1f s, follow %.1f s (%.3f x), path %.1f s (follow %.0f %% shorter)\n",
                 scene.c_str(), name.c_str(), trajectory, follow_s, follow_s / trajectory, path_s,

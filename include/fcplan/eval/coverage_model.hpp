@@ -38,6 +38,10 @@ class CoverageModel {
 
   // The indices (into the cloud, ascending) of the points that `pose` sees.
   std::vector<std::uint32_t> visible_from(const Pose& pose) const;
+  // Whether `pose` sees `point` (any point; the occluders are the model's cloud).
+  bool sees(const Pose& pose, const Vec3& point) const {
+    return sees(CameraFrame::of(pose.pitch_rad, pose.yaw_rad), pose.position, point);
+  }
 
  private:
   // The metric's "seen" (geometry/visibility.hpp sees) on the model's occupancy.

@@ -21,6 +21,7 @@
 #include "fcplan/eval/evaluate.hpp"
 #include "fcplan/eval/photo_views.hpp"
 #include "fcplan/pipeline/coverage_shortfall.hpp"
+#include "fcplan/pipeline/unseen_reasons.hpp"
 #include "fcplan/pipeline/frame.hpp"
 #include "fcplan/pipeline/pipeline.hpp"
 #include "fcplan/pipeline/scene_defaults.hpp"
@@ -50,6 +51,7 @@ struct ScenePlan {
   Plan plan;                          // local frame
   std::optional<eval::Metrics> metrics;  // unless SceneOptions::evaluate is false
   std::optional<eval::CaptureMetrics> capture;  // the photos' figures, when evaluated and there are photos
+  std::optional<UnseenReasons> unseen;  // why each evaluation point no viewpoint sees is unseen, when evaluated
   std::size_t eval_points = 0;        // points of the evaluation cloud
   double eval_ms = 0.0;
   // Set when viewpoint coverage falls more than a point short of viewpoints.coverage_target: the
