@@ -131,11 +131,12 @@ std::vector<int> CoverageModel::first_seeing_pose(const std::vector<Pose>& poses
   return out;
 }
 
-std::vector<std::uint32_t> CoverageModel::visible_from(const Pose& pose) const {
+std::vector<std::uint32_t> CoverageModel::visible_from(const Pose& pose, const std::vector<char>* skip) const {
   std::vector<std::uint32_t> out;
   if (!finite(pose)) return out;
   const CameraFrame frame = CameraFrame::of(pose.pitch_rad, pose.yaw_rad);
   for_each_candidate(frame, pose.position, [&](std::uint32_t i) {
+    if (skip && (*skip)[i]) return;
     if (sees(frame, pose.position, cloud_[i])) out.push_back(i);
   });
   std::sort(out.begin(), out.end());

@@ -91,7 +91,7 @@ json capture_json(const Plan& plan, const std::optional<eval::CaptureMetrics>& m
   if (!plan.photos) return nullptr;
   const PhotoSchedule& ps = *plan.photos;
   json c = metrics ? capture_metrics_json(*metrics) : json::object();
-  c.update({{"photos", ps.photos.size()}, {"at_viewpoints", ps.at_viewpoints}, {"between_viewpoints", ps.between},
+  c.update({{"photos", ps.photos.size()}, {"at_viewpoints", ps.at_viewpoints}, {"between_viewpoints", ps.between}, {"for_min_views", ps.for_views},
             {"short_overlaps", ps.short_overlaps}, {"min_overlap", ps.min_overlap}});
   return c;
 }

@@ -1,5 +1,6 @@
 #include "fcplan/pipeline/pipeline.hpp"
 
+#include "fcplan/capture/multiview.hpp"
 #include "fcplan/core/error.hpp"
 
 namespace fcplan {
@@ -26,7 +27,10 @@ Plan run_pipeline(const SurfaceCloud& cloud, const PlannerConfig& config, const 
                                           TrajectoryStageConfig(config));  // VI, end
     done(PipelineStage::kTrajectory);
     const SparseOccupancy surface = SparseOccupancy::of_points(cloud.points, *config.scene.map_resolution_m);
-    plan.photos = schedule_photos(timed_flight(*plan.trajectory, plan.planning.path), surface, CaptureStageConfig(config));
+    const TimedFlight flight = timed_flight(*plan.trajectory, plan.planning.path);
+    plan.photos = schedule_photos(flight, surface, CaptureStageConfig(config));
+    if (config.capture.min_views > 1)  // photos for the points short of the multi-view rule
+      add_photos_for_views(*plan.photos, flight, cloud.points, CaptureStageConfig(config), *config.eval.voxel_m);
     done(PipelineStage::kPhotos);
   }
   return plan;

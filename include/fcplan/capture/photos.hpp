@@ -42,6 +42,7 @@ struct PhotoSchedule {
   std::vector<Photo> photos;      // in time order
   int at_viewpoints = 0;
   int between = 0;
+  int for_views = 0;              // of `between`: added for capture.min_views (multiview.hpp)
   int short_overlaps = 0;         // consecutive photos whose overlap is below the goal (the rate cap held)
   double min_overlap = 1.0;       // the smallest overlap of consecutive photos (overlap spacing only)
   double time_ms = 0.0;

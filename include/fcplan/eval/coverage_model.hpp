@@ -37,7 +37,11 @@ class CoverageModel {
   std::vector<int> first_seeing_pose(const std::vector<Pose>& poses) const;
 
   // The indices (into the cloud, ascending) of the points that `pose` sees.
-  std::vector<std::uint32_t> visible_from(const Pose& pose) const;
+  // With `skip`, the points marked in it are left out (not tested).
+  std::vector<std::uint32_t> visible_from(const Pose& pose, const std::vector<char>* skip = nullptr) const;
+  // Whether the camera at `eye` with axes `frame` sees cloud point i (the test visible_from makes
+  // of each point in its view).
+  bool sees_point(const CameraFrame& frame, const Vec3& eye, std::uint32_t i) const { return sees(frame, eye, cloud_[i]); }
 
  private:
   // The metric's "seen" (geometry/visibility.hpp sees) on the model's occupancy.

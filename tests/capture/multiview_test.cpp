@@ -1,0 +1,84 @@
+// Photos for multi-view coverage (capture/multiview.hpp) on a flat wall flown parallel to it: a
+// sparse schedule leaves the wall short of three photos; the added photos bring every point the
+// flight can see three times, from directions 10 degrees apart, to the rule, keeping the photos
+// half a second apart. Checked with the metric's own counting (eval::photo_views).
+#include "fcplan/capture/multiview.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+#include "fcplan/eval/photo_views.hpp"
+
+namespace fcplan {
+namespace {
+
+// The wall x = 0 (|y| <= 30, 0 <= z <= 10, 0.2 m spacing), flown at x = -5, z = 5 from y = -20 to
+// y = 20 at 1 m/s looking at it (+x), sampled every 0.1 s; viewpoints at both ends.
+struct Wall {
+  std::vector<Vec3> points;
+  TimedFlight flight;
+  Wall() {
+    for (double y = -30; y <= 30.001; y += 0.2)
+      for (double z = 0; z <= 10.001; z += 0.2) points.emplace_back(0.0, y, z);
+    for (int k = 0; k <= 400; ++k) {
+      const double t = 0.1 * k;
+      flight.samples.push_back({t, {Vec3(-5.0, -20.0 + t, 5.0), 0.0, 0.0}});
+    }
+    flight.viewpoints.push_back({0.0, flight.samples.front().pose, 0});
+    flight.viewpoints.push_back({40.0, flight.samples.back().pose, 1});
+  }
+};
+
+PlannerConfig wall_config(int min_views) {
+  PlannerConfig c = test::paper_config();
+  c.capture.interval_s = 4.0;  // photos 4 m apart, a footprint 7.7 m wide: most points in one or two
+  c.capture.min_views = min_views;
+  c.capture.min_triangulation_deg = 10.0;
+  c.eval.voxel_m = 0.2;
+  return c;
+}
+
+TEST(MultiViewPhotos, AddedPhotosBringTheWallToThreeViewsTenDegreesApart) {
+  const Wall wall;
+  const PlannerConfig c = wall_config(3);
+  const SparseOccupancy occupied = SparseOccupancy::of_points(wall.points, 0.4);
+  PhotoSchedule s = schedule_photos(wall.flight, occupied, CaptureStageConfig(c));
+  const std::size_t before = s.photos.size();
+  const MultiViewPhotos m = add_photos_for_views(s, wall.flight, wall.points, CaptureStageConfig(c), 0.2);
+  EXPECT_GT(m.added, 0);
+  EXPECT_EQ(s.photos.size(), before + static_cast<std::size_t>(m.added));
+  EXPECT_EQ(s.for_views, m.added);
+  EXPECT_LT(m.short_after, m.short_before);
+  for (std::size_t k = 1; k < s.photos.size(); ++k)
+    EXPECT_GE(s.photos[k].t_s - s.photos[k - 1].t_s, c.capture.advanced.min_photo_interval_s - 1e-9) << k;
+
+  std::vector<TimedPose> photos;
+  for (const Photo& p : s.photos) photos.push_back({p.t_s, p.pose});
+  eval::PhotoViews views;
+  eval::capture_metrics(wall.points, photos, EvalStageConfig(c), &views);
+  // The flight's view spans y in [-20 - 3.8, 20 + 3.8] at the wall's mid-height; well inside it,
+  // every point is covered (its views are known: the flight sees it for ~7 s).
+  int inside = 0;
+  for (std::size_t i = 0; i < wall.points.size(); ++i) {
+    const Vec3& p = wall.points[i];
+    if (std::abs(p.y()) > 18.0 || std::abs(p.z() - 5.0) > 2.0) continue;
+    ++inside;
+    EXPECT_TRUE(views.covered(i, 3, 10.0)) << "point " << p.transpose() << " seen " << views.count[i];
+  }
+  EXPECT_GT(inside, 1000);
+}
+
+TEST(MultiViewPhotos, OneViewAddsNothing) {
+  const Wall wall;
+  const PlannerConfig c = wall_config(1);
+  const SparseOccupancy occupied = SparseOccupancy::of_points(wall.points, 0.4);
+  PhotoSchedule s = schedule_photos(wall.flight, occupied, CaptureStageConfig(c));
+  const std::vector<Photo> photos = s.photos;
+  const MultiViewPhotos m = add_photos_for_views(s, wall.flight, wall.points, CaptureStageConfig(c), 0.2);
+  EXPECT_EQ(m.added, 0);
+  ASSERT_EQ(s.photos.size(), photos.size());
+  for (std::size_t k = 0; k < photos.size(); ++k) EXPECT_EQ(s.photos[k].t_s, photos[k].t_s);
+}
+
+}  // namespace
+}  // namespace fcplan
