@@ -3,7 +3,7 @@
 and writes a table in the shape of the paper's Table I beside the original implementation's figures
 (../shared/BENCHMARK.md), plus the Table II ablations and a scaling run.
 
-Usage: scripts/bench.py [--build build] [--runs 5] [--scenes pipe,christ,mbs] [--no-ablation] [--no-scaling] [--no-full-scale]
+Usage: scripts/bench.py [--build build] [--runs 5] [--scenes pipe,christ,mbs] [--no-ablation] [--no-scaling] [--no-multiview] [--no-full-scale]
 Writes docs/benchmark.md (the "Planner" part; other sections of the file are kept) and bench/results.json.
 Only the Python standard library is used."""
 import argparse
@@ -207,6 +207,56 @@ def targets_table(results):
     return lines
 
 
+# Issue 25's multi-view targets: share of the evaluation cloud seen from >= 3 photos with
+# `--set capture.min_views=3`, and that run's execution time (at most +15 %), photo rate (at most 2
+# a second) and computation to the coverage path (at most 2x) against min_views 1.
+MULTIVIEW_SEEN_3 = {"pipe": 99.0, "christ": 99.0, "mbs": 98.0}
+MULTIVIEW_RUNS = 3
+
+
+def multiview_runs(cli, scenes, tmp):
+    """min_views 3 on each scene (MULTIVIEW_RUNS runs), against the main runs' min_views 1."""
+    out = {}
+    for scene in scenes:
+        print(f"bench: {scene} min_views 3, {MULTIVIEW_RUNS} runs", file=sys.stderr)
+        reports, errors = bench_scene(cli, scene, MULTIVIEW_RUNS, tmp, ["--set", "capture.min_views=3"])
+        s = summarise(reports)
+        for name, path in (("seen_3", "capture.seen_from_at_least_percent.3"), ("covered", "capture.covered_percent"),
+                           ("photos", "capture.photos"), ("for_views", "capture.for_min_views"),
+                           ("photos_per_s", "capture.photos_per_s"), ("max_in_1_s", "capture.max_photos_in_1_s"),
+                           ("photos_ms", "timings_ms.photos")):
+            s[name] = {"median": med([get(r, path) for r in reports])}
+        out[scene] = {"k3": s, "errors": errors}
+    return out
+
+
+def multiview_table(multiview, results, all_reports):
+    lines = ["", "## Multi-view coverage (issue 25)", "",
+             f"`--set capture.min_views=3` ({MULTIVIEW_RUNS} runs, medians) against the min_views-1 runs above. Photos from photos.csv; "
+             "seen by >= 3 photos and covered (3 photos, two of them 10 deg apart) as report.json `capture` counts them on the "
+             "evaluation cloud. Photos added: those the photo stage adds for points short of the rule (capture/multiview.hpp).", "",
+             "| scene | seen by >= 3 photos, K = 1 -> K = 3 (%) | covered, K = 3 (%) | photos (added) | photos / s (max in 1 s) | "
+             "exec. time K = 1 / K = 3 (s) | to path K = 1 / K = 3 (ms) | photo stage K = 3 (ms) |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    checks = []
+    for scene, row in multiview.items():
+        k3, k1 = row["k3"], results[scene]
+        m3 = lambda k: k3[k]["median"]
+        seen_1 = med([get(r, "capture.seen_from_at_least_percent.3") for r in all_reports.get(scene, [])])
+        e1, e3 = k1["execution_time_s"]["median"], m3("execution_time_s")
+        p1, p3 = k1["to_path"]["median"], m3("to_path")
+        lines.append(f"| {scene} | {fmt(seen_1, 2)} -> {fmt(m3('seen_3'), 2)} | {fmt(m3('covered'), 2)} | {fmt(m3('photos'), 0)} ({fmt(m3('for_views'), 0)}) | "
+                     f"{fmt(m3('photos_per_s'), 2)} ({fmt(m3('max_in_1_s'), 0)}) | {fmt(e1)} / {fmt(e3)} | {fmt(p1)} / {fmt(p3)} | {fmt(m3('photos_ms'))} |")
+        ok = lambda c: "✓" if c else "✗"
+        if None not in (m3("seen_3"), e1, e3, p1, p3, m3("photos_per_s")):
+            checks.append(f"{scene}: seen by 3 {m3('seen_3'):.2f} % {ok(m3('seen_3') >= MULTIVIEW_SEEN_3[scene])} (≥ {MULTIVIEW_SEEN_3[scene]}), "
+                          f"exec. time {e3 / e1:.3f}x {ok(e3 <= 1.15 * e1)} (≤ 1.15), photos/s {m3('photos_per_s'):.2f} {ok(m3('photos_per_s') <= 2.0)} (≤ 2), "
+                          f"to path {p3 / p1:.2f}x {ok(p3 <= 2.0 * p1)} (≤ 2)")
+        for e in sorted(set(row["errors"])):
+            checks.append(f"{scene}: {e}")
+    return lines + ["", "Targets: " + "; ".join(checks) + "."]
+
+
 def read_ascii_pcd(path):
     with open(path) as f:
         lines = f.read().splitlines()
@@ -270,6 +320,7 @@ def main():
     ap.add_argument("--scenes", default="pipe,christ,mbs")
     ap.add_argument("--no-ablation", action="store_true")
     ap.add_argument("--no-scaling", action="store_true")
+    ap.add_argument("--no-multiview", action="store_true")
     ap.add_argument("--no-full-scale", action="store_true")
     ap.add_argument("--markdown", default=os.path.join(ROOT, "docs", "benchmark.md"))
     ap.add_argument("--json", default=os.path.join(ROOT, "bench", "results.json"))
@@ -305,6 +356,7 @@ def main():
                 row[label] = (s["to_path"]["median"], s["coverage_path_m"]["median"], s["planning"]["median"])
             ablation[scene] = row
 
+    multiview = {} if args.no_multiview else multiview_runs(cli, scenes, tmp)
     scaling = [] if args.no_scaling else scaling_runs(cli, tmp)
     full = None if args.no_full_scale else full_scale_run(args.build, tmp)
 
@@ -337,6 +389,8 @@ def main():
             md.append(f"| {scene} | {fmt(nr[0])} / {fmt(nr[1])} | {fmt(fc[0])} / {fmt(fc[1])} | {fmt(go[0])} / {fmt(go[1])} | {speed} | {planning} | {longer} | "
                       f"{p[0][0]}/{p[0][1]}, {p[1][0]}/{p[1][1]}, {p[2][0]}/{p[2][1]} |")
     md += targets_table(results)
+    if multiview:
+        md += multiview_table(multiview, results, all_reports)
     if scaling:
         md += ["", "## Scaling", "",
                "Christ (christ_full) tiled side by side along +y (tiles 10 m apart), and the sparse and dense clouds of the same scenes; "
@@ -366,6 +420,7 @@ def main():
     os.makedirs(os.path.dirname(args.json), exist_ok=True)
     with open(args.json, "w") as f:
         json.dump({"machine": machine(), "date": time.strftime("%Y-%m-%d"), "runs": args.runs, "scenes": results,
+                   "multiview": {k: {n: v for n, v in r["k3"].items()} for k, r in multiview.items()},
                    "ablation": ablation, "notes": notes,
                    "scaling": [{"cloud": label, "points": get(r, "counts.points"), "to_path_ms": to_path_ms(r),
                                 "viewpoints": get(r, "counts.viewpoints")} for label, r in scaling],

@@ -2,13 +2,42 @@
 
 #include "fcplan/capture/multiview.hpp"
 #include "fcplan/core/error.hpp"
+#include "fcplan/viewpoints/multiview_repair.hpp"
 
 namespace fcplan {
+namespace {
+
+using StageDone = std::function<void(PipelineStage)>;
+
+// VI: the coverage path over the plan's viewpoints, which then take its order.
+void plan_path(Plan& plan, const PlannerConfig& config, const StageDone& done) {
+  plan.planning = plan_coverage_path(plan.viewpoints.viewpoints, plan.decomposition.skeleton, plan.viewpoints.map,
+                                     PlanningStageConfig(config));
+  plan.path_total_ms += plan.planning.timing.total_ms;
+  order_viewpoints_by_flight(plan.viewpoints.viewpoints, plan.planning.path);
+  done(PipelineStage::kPlanning);
+}
+
+// VI, end: the trajectory along the path, and its photos.
+void fly(Plan& plan, const SurfaceCloud& cloud, const PlannerConfig& config, const StageDone& done) {
+  plan.trajectory = optimise_trajectory(plan.planning.path, plan.viewpoints.map.inflated, cloud.points,
+                                        TrajectoryStageConfig(config));
+  done(PipelineStage::kTrajectory);
+  const SparseOccupancy surface = SparseOccupancy::of_points(cloud.points, *config.scene.map_resolution_m);
+  const TimedFlight flight = timed_flight(*plan.trajectory, plan.planning.path);
+  plan.photos = schedule_photos(flight, surface, CaptureStageConfig(config));
+  if (config.capture.min_views > 1)  // photos for the points short of the multi-view rule
+    add_photos_for_views(*plan.photos, flight, cloud.points, CaptureStageConfig(config), *config.eval.voxel_m);
+  done(PipelineStage::kPhotos);
+}
+
+}  // namespace
+
 Plan run_pipeline(const SurfaceCloud& cloud, const PlannerConfig& config, const PipelineOptions& options) {
   config.validate();
   if (cloud.points.empty()) throw PlanningError("the cloud has no points");
   Plan plan;
-  const auto done = [&](PipelineStage stage) {
+  const StageDone done = [&](PipelineStage stage) {
     if (options.on_stage) options.on_stage(stage, plan);
   };
   plan.decomposition = decompose(cloud, config.skeleton);  // IV
@@ -17,21 +46,30 @@ Plan run_pipeline(const SurfaceCloud& cloud, const PlannerConfig& config, const 
   plan.viewpoints = generate_viewpoints(cloud, plan.decomposition, ViewpointStageConfig(config));  // V
   plan.path_total_ms += plan.viewpoints.map_time_ms + plan.viewpoints.time_ms;
   done(PipelineStage::kViewpoints);
-  plan.planning = plan_coverage_path(plan.viewpoints.viewpoints, plan.decomposition.skeleton, plan.viewpoints.map,
-                                     PlanningStageConfig(config));  // VI
-  plan.path_total_ms += plan.planning.timing.total_ms;
-  order_viewpoints_by_flight(plan.viewpoints.viewpoints, plan.planning.path);
-  done(PipelineStage::kPlanning);
-  if (options.trajectory) {
-    plan.trajectory = optimise_trajectory(plan.planning.path, plan.viewpoints.map.inflated, cloud.points,
-                                          TrajectoryStageConfig(config));  // VI, end
-    done(PipelineStage::kTrajectory);
-    const SparseOccupancy surface = SparseOccupancy::of_points(cloud.points, *config.scene.map_resolution_m);
-    const TimedFlight flight = timed_flight(*plan.trajectory, plan.planning.path);
-    plan.photos = schedule_photos(flight, surface, CaptureStageConfig(config));
-    if (config.capture.min_views > 1)  // photos for the points short of the multi-view rule
-      add_photos_for_views(*plan.photos, flight, cloud.points, CaptureStageConfig(config), *config.eval.voxel_m);
-    done(PipelineStage::kPhotos);
+  plan_path(plan, config, done);
+  if (!options.trajectory) return plan;
+  fly(plan, cloud, config, done);
+  if (config.capture.min_views > 1 && config.capture.advanced.repair_viewpoints) {
+    // Viewpoints for what the photos leave short of the multi-view rule; the path, the trajectory
+    // and the photos again. When it adds any, everything up to the new path counts toward the
+    // computation to the path.
+    const MultiViewRule rule{config.capture.min_views, config.capture.min_triangulation_deg};
+    std::vector<Pose> photos;
+    for (const Photo& p : plan.photos->photos) photos.push_back(p.pose);
+    MultiViewRepair repair = repair_multiview(cloud, plan.viewpoints, photos, ViewpointStageConfig(config), rule);
+    plan.viewpoints.time_ms += repair.time_ms;
+    plan.viewpoints.steps.push_back({"multi-view repair (capture.min_views)", static_cast<int>(repair.added.size()),
+                                     repair.repaired_points, repair.candidates, 0, repair.time_ms});
+    if (!repair.added.empty()) {
+      plan.path_total_ms += plan.trajectory->time_ms + plan.photos->time_ms + repair.time_ms;
+      for (Viewpoint& v : repair.added) {
+        ++plan.viewpoints.count_per_subspace[static_cast<std::size_t>(v.subspace)];
+        plan.viewpoints.viewpoints.push_back(v);
+      }
+      done(PipelineStage::kViewpoints);
+      plan_path(plan, config, done);
+      fly(plan, cloud, config, done);
+    }
   }
   return plan;
 }

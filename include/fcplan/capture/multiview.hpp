@@ -4,7 +4,8 @@
 // at instants of the flight that see them, chosen by the greedy K-cover (viewpoints/k_cover.hpp)
 // over the trajectory's samples, the schedule's photos counted as views already. No photo comes
 // within capture.advanced.min_photo_interval_s of another (at most two a second), so where the
-// schedule is dense already none can be added: the viewpoint stage's repair covers what is left.
+// schedule is dense already none can be added: capture.advanced.repair_viewpoints adds viewpoints
+// for what is left (viewpoints/multiview_repair.hpp).
 // "Sees" is the coverage metric's (eval/coverage_model.hpp): frustum, range, occlusion.
 #pragma once
 

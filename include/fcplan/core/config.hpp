@@ -107,6 +107,9 @@ struct CaptureConfig {
                                         // viewpoints closer than this keep both of theirs
     int footprint_rays = 12;            // rays across the image's width (the height in proportion) that
                                         // sample a photo's footprint on the surface for the overlap
+    bool repair_viewpoints = false;     // min_views >= 2: viewpoints for what the photos leave short of
+                                        // the rule, then the path, trajectory and photos again
+                                        // (viewpoints/multiview_repair.hpp; docs/benchmark.md, issue 25)
   } advanced;
 
   template <class V> void visit(V&& v) {
@@ -114,6 +117,7 @@ struct CaptureConfig {
     v("min_views", min_views); v("min_triangulation_deg", min_triangulation_deg);
     Advanced& a = advanced;
     v("advanced.min_photo_interval_s", a.min_photo_interval_s); v("advanced.footprint_rays", a.footprint_rays);
+    v("advanced.repair_viewpoints", a.repair_viewpoints);
   }
   void validate(std::vector<std::string>& problems) const;
 };
