@@ -14,8 +14,6 @@ namespace {
 constexpr double kTimeSlack_s = 1e-9;
 constexpr std::size_t kPhotoBlock = 4;  // photos tested at once (in parallel), against what those before left
 
-Vec3 direction(const Vec3& target, const Vec3& eye) { return (eye - target).normalized(); }
-
 std::vector<TargetViews> views_of(const eval::CoverageModel& model, const std::vector<Pose>& photos,
                                   const MultiViewRule& rule) {
   const std::vector<Vec3>& points = model.points();
@@ -30,7 +28,7 @@ std::vector<TargetViews> views_of(const eval::CoverageModel& model, const std::v
     // Merged in photo order: the kept directions do not depend on the thread count.
     for (std::size_t k = 0; k < count; ++k)
       for (std::uint32_t i : seen[k]) {
-        views[i].add(direction(points[i], photos[first + k].position), rule);
+        views[i].add(view_direction(points[i], photos[first + k].position), rule);
         covered[i] = views[i].deficit(rule) == 0;
       }
   }

@@ -14,12 +14,6 @@ bool apart(const Vec3& a, const Vec3& b, const MultiViewRule& rule) {
   return a.dot(b) <= std::cos(deg2rad(rule.min_angle_deg)) + 1e-12;
 }
 
-Vec3 direction(const Vec3& target, const Vec3& eye) {
-  const Vec3 d = eye - target;
-  const double n = d.norm();
-  return n > 0.0 ? Vec3(d / n) : Vec3::UnitZ();
-}
-
 }  // namespace
 
 int TargetViews::deficit(const MultiViewRule& rule) const {
@@ -54,7 +48,7 @@ std::vector<TargetViews> views_after(const KCoverProblem& problem, const std::ve
   std::vector<TargetViews> views = problem.prior;
   views.resize(problem.targets.size());
   for (int i : chosen)
-    for (std::uint32_t t : candidates[i].sees) views[t].add(direction(problem.targets[t], candidates[i].eye), problem.rule);
+    for (std::uint32_t t : candidates[i].sees) views[t].add(view_direction(problem.targets[t], candidates[i].eye), problem.rule);
   return views;
 }
 
@@ -68,7 +62,7 @@ std::vector<int> greedy_k_cover(const KCoverProblem& problem, const std::vector<
     for (std::uint32_t t : candidates[i].sees) {
       const int now = views[t].deficit(rule);
       if (now == 0) continue;
-      g += weight(t) * static_cast<std::uint64_t>(now - views[t].deficit_with(direction(problem.targets[t], candidates[i].eye), rule));
+      g += weight(t) * static_cast<std::uint64_t>(now - views[t].deficit_with(view_direction(problem.targets[t], candidates[i].eye), rule));
     }
     return g;
   };
@@ -92,7 +86,7 @@ std::vector<int> greedy_k_cover(const KCoverProblem& problem, const std::vector<
     if (g < min_gain) break;
     picks.push_back(i);
     out_of_play[i] = 1;
-    for (std::uint32_t t : candidates[i].sees) views[t].add(direction(problem.targets[t], candidates[i].eye), rule);
+    for (std::uint32_t t : candidates[i].sees) views[t].add(view_direction(problem.targets[t], candidates[i].eye), rule);
     if (excludes) excludes(i, out_of_play);
   }
 
@@ -106,7 +100,7 @@ std::vector<int> greedy_k_cover(const KCoverProblem& problem, const std::vector<
   const auto views_of = [&](std::uint32_t t, int without) {
     TargetViews v = t < problem.prior.size() ? problem.prior[t] : TargetViews{};
     for (int j : seen_by[t])
-      if (kept[j] && j != without) v.add(direction(problem.targets[t], candidates[j].eye), rule);
+      if (kept[j] && j != without) v.add(view_direction(problem.targets[t], candidates[j].eye), rule);
     return v;
   };
   for (auto k = picks.rbegin(); k != picks.rend(); ++k) {

@@ -9,6 +9,7 @@
 
 #include "fcplan/core/angles.hpp"
 #include "fcplan/viewpoints/steps.hpp"
+#include "fcplan/viewpoints/uncovered.hpp"
 
 namespace fcplan {
 namespace {
@@ -19,15 +20,6 @@ constexpr double kTiltDeg = 25.0;       // off the photos' mean direction: apart
 // Christ (71,643 points), min_gain 50 / 150 / 400 points: +11 / +4 / +1 viewpoints, covered (K = 3,
 // 10 deg) 98.86 / 98.88 / 98.61 %, flight 290.9 / 276.0 / 275.9 s (min_views 1: 65, 97.57 %, 278.6 s).
 constexpr double kMinGainShare = 0.002;
-
-Vec3 direction(const Vec3& target, const Vec3& eye) { return (eye - target).normalized(); }
-
-// Two unit vectors perpendicular to d and to each other.
-void perpendiculars(const Vec3& d, Vec3& e1, Vec3& e2) {
-  const Vec3 helper = std::abs(d.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
-  e1 = d.cross(helper).normalized();
-  e2 = d.cross(e1).normalized();
-}
 
 }  // namespace
 
@@ -55,7 +47,7 @@ MultiViewRepair repair_multiview(const SurfaceCloud& cloud, const ViewpointResul
     tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) { seen[k] = visibility.visible_units(photos[first + k], &covered); });
     for (std::size_t k = 0; k < count; ++k)
       for (std::uint32_t u : seen[k]) {
-        views[u].add(direction(visibility.rep_point(u), photos[first + k].position), rule);
+        views[u].add(view_direction(visibility.rep_point(u), photos[first + k].position), rule);
         covered[u] = views[u].deficit(rule) == 0;
       }
   }

@@ -8,16 +8,12 @@
 #include "fcplan/core/angles.hpp"
 
 namespace fcplan {
-namespace {
 
-// Two unit vectors perpendicular to d and to each other.
 void perpendiculars(const Vec3& d, Vec3& e1, Vec3& e2) {
   const Vec3 helper = std::abs(d.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
   e1 = d.cross(helper).normalized();
   e2 = d.cross(e1).normalized();
 }
-
-}  // namespace
 
 UnitAttempt sample_for_unit(const SurfaceUnits& units, const std::vector<Vec3>& points, std::uint32_t u,
                             const Vec3& ray_direction, const VisibilityModel& visibility, const SafetyModel& safety,

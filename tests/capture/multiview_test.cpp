@@ -7,26 +7,15 @@
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
+#include "wall_flight.hpp"
 #include "fcplan/eval/photo_views.hpp"
 
 namespace fcplan {
 namespace {
 
-// The wall x = 0 (|y| <= 30, 0 <= z <= 10, 0.2 m spacing), flown at x = -5, z = 5 from y = -20 to
-// y = 20 at 1 m/s looking at it (+x), sampled every 0.1 s; viewpoints at both ends.
-struct Wall {
-  std::vector<Vec3> points;
-  TimedFlight flight;
-  Wall() {
-    for (double y = -30; y <= 30.001; y += 0.2)
-      for (double z = 0; z <= 10.001; z += 0.2) points.emplace_back(0.0, y, z);
-    for (int k = 0; k <= 400; ++k) {
-      const double t = 0.1 * k;
-      flight.samples.push_back({t, {Vec3(-5.0, -20.0 + t, 5.0), 0.0, 0.0}});
-    }
-    flight.viewpoints.push_back({0.0, flight.samples.front().pose, 0});
-    flight.viewpoints.push_back({40.0, flight.samples.back().pose, 1});
-  }
+// The wall at 0.2 m spacing (wall_flight.hpp).
+struct Wall : test::WallFlight {
+  Wall() : WallFlight(0.2) {}
 };
 
 PlannerConfig wall_config(int min_views) {

@@ -5,29 +5,18 @@
 #include <cmath>
 
 #include "test_support.hpp"
+#include "wall_flight.hpp"
 #include "fcplan/capture/photos.hpp"
 #include "fcplan/core/angles.hpp"
 
 namespace fcplan {
 namespace {
 
-constexpr double kWallDistance = 5.0;
+constexpr double kWallDistance = test::WallFlight::kDistance;
 
-// A wall x = 0 (|y| <= 30, 0 <= z <= 10, 0.1 m spacing), flown at x = -5, z = 5 from y = -20 to
-// y = 20 at 1 m/s looking at it, sampled every 0.1 s; viewpoints at both ends.
-struct Wall {
-  std::vector<Vec3> points;
-  TimedFlight flight;
-  Wall() {
-    for (double y = -30; y <= 30.001; y += 0.1)
-      for (double z = 0; z <= 10.001; z += 0.1) points.emplace_back(0.0, y, z);
-    for (int k = 0; k <= 400; ++k) {
-      const double t = 0.1 * k;
-      flight.samples.push_back({t, {Vec3(-kWallDistance, -20.0 + t, 5.0), 0.0, 0.0}});
-    }
-    flight.viewpoints.push_back({0.0, flight.samples.front().pose, 0});
-    flight.viewpoints.push_back({40.0, flight.samples.back().pose, 1});
-  }
+// The wall at 0.1 m spacing (wall_flight.hpp).
+struct Wall : test::WallFlight {
+  Wall() : WallFlight(0.1) {}
 };
 
 CaptureStageConfig capture_config(double front_overlap) {

@@ -34,6 +34,13 @@ struct TargetViews {
   void add(const Vec3& direction, const MultiViewRule& rule);
 };
 
+// The direction a view from `eye` sees `target` from: the unit vector target -> eye.
+inline Vec3 view_direction(const Vec3& target, const Vec3& eye) {
+  const Vec3 d = eye - target;
+  const double n = d.norm();
+  return n > 0.0 ? Vec3(d / n) : Vec3::UnitZ();
+}
+
 struct KCoverProblem {
   MultiViewRule rule;
   std::vector<Vec3> targets;

@@ -5,6 +5,9 @@
 
 namespace fcplan {
 
+// Two unit vectors perpendicular to the unit vector d and to each other (the tilts of a pose).
+void perpendiculars(const Vec3& d, Vec3& e1, Vec3& e2);
+
 struct UnitAttempt {
   bool found = false;
   Pose pose;
