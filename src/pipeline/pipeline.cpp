@@ -31,6 +31,28 @@ void fly(Plan& plan, const SurfaceCloud& cloud, const PlannerConfig& config, con
   done(PipelineStage::kPhotos);
 }
 
+// capture.advanced.repair_viewpoints: viewpoints for what the photos leave short of the multi-view
+// rule, then the path, the trajectory and the photos again. When it adds any, everything up to
+// the new path counts toward the computation to the path.
+void repair_for_views(Plan& plan, const SurfaceCloud& cloud, const PlannerConfig& config, const StageDone& done) {
+  const MultiViewRule rule{config.capture.min_views, config.capture.min_triangulation_deg};
+  std::vector<Pose> photos;
+  for (const Photo& p : plan.photos->photos) photos.push_back(p.pose);
+  MultiViewRepair repair = repair_multiview(cloud, plan.viewpoints, photos, ViewpointStageConfig(config), rule);
+  plan.viewpoints.time_ms += repair.time_ms;
+  plan.viewpoints.steps.push_back({"multi-view repair (capture.min_views)", static_cast<int>(repair.added.size()),
+                                   repair.repaired_points, repair.candidates, 0, repair.time_ms});
+  if (repair.added.empty()) return;
+  plan.path_total_ms += plan.trajectory->time_ms + plan.photos->time_ms + repair.time_ms;
+  for (Viewpoint& v : repair.added) {
+    ++plan.viewpoints.count_per_subspace[static_cast<std::size_t>(v.subspace)];
+    plan.viewpoints.viewpoints.push_back(v);
+  }
+  done(PipelineStage::kViewpoints);
+  plan_path(plan, config, done);
+  fly(plan, cloud, config, done);
+}
+
 }  // namespace
 
 Plan run_pipeline(const SurfaceCloud& cloud, const PlannerConfig& config, const PipelineOptions& options) {
@@ -49,28 +71,7 @@ Plan run_pipeline(const SurfaceCloud& cloud, const PlannerConfig& config, const 
   plan_path(plan, config, done);
   if (!options.trajectory) return plan;
   fly(plan, cloud, config, done);
-  if (config.capture.min_views > 1 && config.capture.advanced.repair_viewpoints) {
-    // Viewpoints for what the photos leave short of the multi-view rule; the path, the trajectory
-    // and the photos again. When it adds any, everything up to the new path counts toward the
-    // computation to the path.
-    const MultiViewRule rule{config.capture.min_views, config.capture.min_triangulation_deg};
-    std::vector<Pose> photos;
-    for (const Photo& p : plan.photos->photos) photos.push_back(p.pose);
-    MultiViewRepair repair = repair_multiview(cloud, plan.viewpoints, photos, ViewpointStageConfig(config), rule);
-    plan.viewpoints.time_ms += repair.time_ms;
-    plan.viewpoints.steps.push_back({"multi-view repair (capture.min_views)", static_cast<int>(repair.added.size()),
-                                     repair.repaired_points, repair.candidates, 0, repair.time_ms});
-    if (!repair.added.empty()) {
-      plan.path_total_ms += plan.trajectory->time_ms + plan.photos->time_ms + repair.time_ms;
-      for (Viewpoint& v : repair.added) {
-        ++plan.viewpoints.count_per_subspace[static_cast<std::size_t>(v.subspace)];
-        plan.viewpoints.viewpoints.push_back(v);
-      }
-      done(PipelineStage::kViewpoints);
-      plan_path(plan, config, done);
-      fly(plan, cloud, config, done);
-    }
-  }
+  if (config.capture.min_views > 1 && config.capture.advanced.repair_viewpoints) repair_for_views(plan, cloud, config, done);
   return plan;
 }
 

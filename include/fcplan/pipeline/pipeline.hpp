@@ -35,7 +35,8 @@ struct Plan {
   PlanningResult planning;                // paper VI; path viewpoint indices refer to viewpoints
   std::optional<TrajectoryResult> trajectory;  // unless PipelineOptions::trajectory is false
   std::optional<PhotoSchedule> photos;         // along the trajectory (photos.csv)
-  double path_total_ms = 0.0;  // decomposition + map + viewpoints + planning (the paper's count)
+  double path_total_ms = 0.0;  // decomposition + map + viewpoints + planning (the paper's count); with
+                               // a multi-view repair, the first trajectory and photos and the repair too
 
   const CoveragePath& path() const { return planning.path; }
 };
