@@ -140,7 +140,7 @@ UnseenReasons classify_unseen(const std::vector<Vec3>& eval_points, const std::v
               verdict = SafetyModel::Verdict::kAirspace;
             UnseenCause would = reason_of(verdict, pitch_ok);
             if (would == UnseenCause::kOccludedEverywhere || (any && would >= best)) continue;
-            if (!model.sees(pose, p)) continue;
+            if (!model.sees_point(CameraFrame::of(pose.pitch_rad, pose.yaw_rad), pose.position, unseen[k])) continue;
             if (would == UnseenCause::kClearance && faces_enclosed(map, pose.position, reach_voxels)) {
               would = UnseenCause::kEnclosed;
               if (any && would >= best) continue;

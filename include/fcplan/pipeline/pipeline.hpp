@@ -43,7 +43,8 @@ struct Plan {
   // single closed flight they are cut from; with more than one sortie its trajectory and photos
   // are left out (each sortie has its own).
   std::optional<SortiePlan> sorties;
-  double path_total_ms = 0.0;  // decomposition + map + viewpoints + planning (the paper's count)
+  double path_total_ms = 0.0;  // decomposition + map + viewpoints + planning (the paper's count); with
+                               // a multi-view repair, the first trajectory and photos and the repair too
 
   const CoveragePath& path() const { return planning.path; }
 };
