@@ -148,7 +148,6 @@ json unseen_json(const ScenePlan& s) {
   if (s.unseen) {
     out["total"] = s.unseen->unseen();
     for (int r = 0; r < kUnseenCauses; ++r) out[unseen_cause_name(static_cast<UnseenCause>(r))] = s.unseen->count[r];
-    out["time_ms"] = s.unseen->time_ms;
   }
   out["units"] = {{"occluded", vr.unseen_occluded}, {"gimbal", vr.unseen_gimbal}, {"internal", vr.unseen_internal},
                   {"airspace", vr.unseen_airspace}};
@@ -212,7 +211,8 @@ json plan_report(const ScenePlan& s, std::size_t points, const PlanSource& sourc
                           {"planning_steps",
                            {{"sequence", pt.sequence_ms}, {"path_search", pt.path_search_ms},
                             {"local", pt.local_ms}, {"refinement", pt.refinement_ms}}},
-                          {"eval", s.metrics ? json(s.eval_ms) : json(nullptr)}};
+                          {"eval", s.metrics ? json(s.eval_ms) : json(nullptr)},
+                          {"unseen_reasons", s.unseen ? json(s.unseen->time_ms) : json(nullptr)}};
   report["planning"] = planning_json(plan.planning, s.config.planning);
   if (plan.trajectory) report["trajectory"] = trajectory_report(*plan.trajectory, s.local_config);
   report["violations"] = plan_violations(plan);
