@@ -110,6 +110,14 @@ UnseenReasons classify_unseen(const std::vector<Vec3>& eval_points, const std::v
   for (std::size_t i = 0; i < seen.size(); ++i)
     if (!seen[i]) unseen.push_back(static_cast<std::uint32_t>(i));
   out.seen = eval_points.size() - unseen.size();
+  // Past kMaxUnseenClassified, an even sample of the unseen points is classified and the counts
+  // scaled to all of them: the shares of 20,000 are within a point of the whole's.
+  std::vector<std::uint32_t> all_unseen;
+  if (unseen.size() > kMaxUnseenClassified) {
+    out.sampled_every = (unseen.size() + kMaxUnseenClassified - 1) / kMaxUnseenClassified;
+    all_unseen = std::move(unseen);
+    for (std::size_t k = 0; k < all_unseen.size(); k += out.sampled_every) unseen.push_back(all_unseen[k]);
+  }
   if (!unseen.empty()) {
     const eval::CoverageModel model(eval_points, eval.camera, *eval.eval.voxel_m);
     const ViewpointStageConfig vpc(config);
@@ -155,6 +163,24 @@ UnseenReasons classify_unseen(const std::vector<Vec3>& eval_points, const std::v
       }
     });
     for (std::uint32_t i : unseen) ++out.count[out.reason[i]];
+  }
+  if (!all_unseen.empty()) {
+    // Scaled by largest remainders, so that the counts still add up to the unseen points.
+    const double scale = static_cast<double>(all_unseen.size()) / static_cast<double>(unseen.size());
+    std::size_t total = 0;
+    std::array<double, kUnseenCauses> rest{};
+    for (int r = 0; r < kUnseenCauses; ++r) {
+      const double x = scale * static_cast<double>(out.count[r]);
+      out.count[r] = static_cast<std::size_t>(std::floor(x));
+      rest[r] = x - std::floor(x);
+      total += out.count[r];
+    }
+    while (total < all_unseen.size()) {
+      const int r = static_cast<int>(std::max_element(rest.begin(), rest.end()) - rest.begin());
+      ++out.count[r];
+      rest[r] = -1.0;
+      ++total;
+    }
   }
   out.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -33,9 +33,15 @@ enum class UnseenCause : std::uint8_t { kNotChosen, kGimbal, kClearance, kAirspa
 inline constexpr int kUnseenCauses = 6;
 const char* unseen_cause_name(UnseenCause r);  // "not_chosen", "gimbal", ... (report.json keys)
 
+// The most unseen points classified one by one; past it, an even sample (UnseenReasons::sampled_every).
+inline constexpr std::size_t kMaxUnseenClassified = 20000;
+
 struct UnseenReasons {
   static constexpr std::uint8_t kSeen = 255;
-  std::vector<std::uint8_t> reason;   // per evaluation point: an UnseenCause, or kSeen
+  // Per evaluation point: an UnseenCause, or kSeen (and for the unseen points left out of a
+  // sample, kSeen too: count holds the scaled figures).
+  std::vector<std::uint8_t> reason;
+  std::size_t sampled_every = 1;  // 1: every unseen point classified
   std::size_t count[kUnseenCauses] = {};
   std::size_t points = 0, seen = 0;
   double time_ms = 0.0;
