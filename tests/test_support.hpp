@@ -12,6 +12,7 @@
 #include <string>
 
 #include "fcplan/core/config.hpp"
+#include "fcplan/scenes/synthetic.hpp"
 
 namespace fcplan::test {
 
@@ -28,6 +29,15 @@ inline PlannerConfig paper_config() {
   c.viewpoints.min_clearance_m = 3.0;
   c.planning.junction_radius_m = 2.0;
   c.eval.voxel_m = 0.2;
+  return c;
+}
+
+// What `fcplan demo` plans a synthetic scene with: its start and ground; plan_scene derives the rest.
+inline PlannerConfig demo_config(const scenes::SyntheticScene& scene) {
+  PlannerConfig c;
+  c.scene.start_m = scene.start_m;
+  c.scene.has_ground = scene.has_ground;
+  c.scene.ground_z_m = scene.ground_z_m;
   return c;
 }
 

@@ -97,6 +97,57 @@ double UnseenReasons::coverable_coverage() const {
   return coverable == 0 ? 100.0 : 100.0 * static_cast<double>(seen) / static_cast<double>(coverable);
 }
 
+std::vector<UnseenCause> unseen_causes(const std::vector<Vec3>& eval_points, const std::vector<std::uint32_t>& unseen,
+                                       const std::vector<Vec3>& cloud, const VoxelMap& map, const PlannerConfig& config) {
+  std::vector<UnseenCause> causes(unseen.size(), UnseenCause::kOccludedEverywhere);
+  if (unseen.empty()) return causes;
+  const EvalStageConfig eval(config);
+  const eval::CoverageModel model(eval_points, eval.camera, *eval.eval.voxel_m);
+  const ViewpointStageConfig vpc(config);
+  const SurfaceUnits units(cloud, map.occupied);
+  const SafetyModel safety(map, units, cloud, vpc);
+  const std::array<Vec3, kDirections> dirs = fibonacci_sphere();
+  const double range = model.camera().max_range();
+  const double inflation = config.scene.drone_radius_m + config.viewpoints.safe_margin_m;
+  const int reach_voxels = static_cast<int>(std::ceil(
+      std::max(config.viewpoints.min_clearance_m.value_or(0.0), inflation) / *config.scene.map_resolution_m)) + 2;
+  const double home_z = config.scene.start_m.value_or(Vec3::Zero()).z();
+  const double pitch_lo = deg2rad(config.camera.pitch_min()), pitch_hi = deg2rad(config.camera.pitch_max());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, unseen.size(), 16), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const Vec3& p = eval_points[unseen[k]];
+      auto best = UnseenCause::kOccludedEverywhere;
+      bool any = false;  // some candidate sees it (below the ground counts as none)
+      for (const Vec3& u : dirs) {
+        for (const double share : kRangeShares) {
+          Pose pose;
+          pose.position = p + share * range * u;
+          look_at(pose.position, p, pose.pitch_rad, pose.yaw_rad);
+          const bool pitch_ok = pose.pitch_rad >= pitch_lo - 1e-9 && pose.pitch_rad <= pitch_hi + 1e-9;
+          SafetyModel::Verdict verdict = safety.check(pose.position);
+          // Too close and forbidden as well: moving away from the cloud alone would not do.
+          if (verdict == SafetyModel::Verdict::kTooClose && !config.airspace.empty() &&
+              airspace_margin_m(config.airspace, pose.position, home_z) < inflation)
+            verdict = SafetyModel::Verdict::kAirspace;
+          UnseenCause would = reason_of(verdict, pitch_ok);
+          if (would == UnseenCause::kOccludedEverywhere || (any && would >= best)) continue;
+          if (!model.sees_point(CameraFrame::of(pose.pitch_rad, pose.yaw_rad), pose.position, unseen[k])) continue;
+          if (would == UnseenCause::kClearance && faces_enclosed(map, pose.position, reach_voxels)) {
+            would = UnseenCause::kEnclosed;
+            if (any && would >= best) continue;
+          }
+          best = would;
+          any = true;
+          if (best == UnseenCause::kNotChosen) break;
+        }
+        if (best == UnseenCause::kNotChosen) break;
+      }
+      causes[k] = best;
+    }
+  });
+  return causes;
+}
+
 UnseenReasons classify_unseen(const std::vector<Vec3>& eval_points, const std::vector<Pose>& viewpoints,
                               const std::vector<Vec3>& cloud, const VoxelMap& map, const PlannerConfig& config) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -119,49 +170,8 @@ UnseenReasons classify_unseen(const std::vector<Vec3>& eval_points, const std::v
     for (std::size_t k = 0; k < all_unseen.size(); k += out.sampled_every) unseen.push_back(all_unseen[k]);
   }
   if (!unseen.empty()) {
-    const eval::CoverageModel model(eval_points, eval.camera, *eval.eval.voxel_m);
-    const ViewpointStageConfig vpc(config);
-    const SurfaceUnits units(cloud, map.occupied);
-    const SafetyModel safety(map, units, cloud, vpc);
-    const std::array<Vec3, kDirections> dirs = fibonacci_sphere();
-    const double range = model.camera().max_range();
-    const double inflation = config.scene.drone_radius_m + config.viewpoints.safe_margin_m;
-    const int reach_voxels = static_cast<int>(std::ceil(
-        std::max(config.viewpoints.min_clearance_m.value_or(0.0), inflation) / *config.scene.map_resolution_m)) + 2;
-    const double home_z = config.scene.start_m.value_or(Vec3::Zero()).z();
-    const double pitch_lo = deg2rad(config.camera.pitch_min()), pitch_hi = deg2rad(config.camera.pitch_max());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, unseen.size(), 16), [&](const auto& r) {
-      for (std::size_t k = r.begin(); k != r.end(); ++k) {
-        const Vec3& p = eval_points[unseen[k]];
-        auto best = UnseenCause::kOccludedEverywhere;
-        bool any = false;  // some candidate sees it (below the ground counts as none)
-        for (const Vec3& u : dirs) {
-          for (const double share : kRangeShares) {
-            Pose pose;
-            pose.position = p + share * range * u;
-            look_at(pose.position, p, pose.pitch_rad, pose.yaw_rad);
-            const bool pitch_ok = pose.pitch_rad >= pitch_lo - 1e-9 && pose.pitch_rad <= pitch_hi + 1e-9;
-            SafetyModel::Verdict verdict = safety.check(pose.position);
-            // Too close and forbidden as well: moving away from the cloud alone would not do.
-            if (verdict == SafetyModel::Verdict::kTooClose && !config.airspace.empty() &&
-                airspace_margin_m(config.airspace, pose.position, home_z) < inflation)
-              verdict = SafetyModel::Verdict::kAirspace;
-            UnseenCause would = reason_of(verdict, pitch_ok);
-            if (would == UnseenCause::kOccludedEverywhere || (any && would >= best)) continue;
-            if (!model.sees_point(CameraFrame::of(pose.pitch_rad, pose.yaw_rad), pose.position, unseen[k])) continue;
-            if (would == UnseenCause::kClearance && faces_enclosed(map, pose.position, reach_voxels)) {
-              would = UnseenCause::kEnclosed;
-              if (any && would >= best) continue;
-            }
-            best = would;
-            any = true;
-            if (best == UnseenCause::kNotChosen) break;
-          }
-          if (best == UnseenCause::kNotChosen) break;
-        }
-        out.reason[unseen[k]] = static_cast<std::uint8_t>(best);
-      }
-    });
+    const std::vector<UnseenCause> causes = unseen_causes(eval_points, unseen, cloud, map, config);
+    for (std::size_t k = 0; k < unseen.size(); ++k) out.reason[unseen[k]] = static_cast<std::uint8_t>(causes[k]);
     for (std::uint32_t i : unseen) ++out.count[out.reason[i]];
   }
   if (!all_unseen.empty()) {

@@ -7,6 +7,7 @@
 #include "fcplan/pipeline/coverage_shortfall.hpp"
 #include "fcplan/pipeline/plan_scene.hpp"
 #include "fcplan/scenes/synthetic.hpp"
+#include "test_support.hpp"
 
 namespace fcplan {
 namespace {
@@ -60,10 +61,7 @@ TEST(CoverageShortfall, SharesAndFixesFollowTheReasons) {
 ScenePlan plan_demo_scene(const scenes::SyntheticScene& scene, const std::function<void(PlannerConfig&)>& adjust = {}) {
   SurfaceCloud cloud;
   cloud.points = scene.points;
-  PlannerConfig config;
-  config.scene.start_m = scene.start_m;
-  config.scene.has_ground = scene.has_ground;
-  config.scene.ground_z_m = scene.ground_z_m;
+  PlannerConfig config = test::demo_config(scene);
   if (adjust) adjust(config);
   SceneOptions options;
   options.trajectory = false;

@@ -7,6 +7,7 @@
 #include "fcplan/core/angles.hpp"
 #include "fcplan/pipeline/plan_scene.hpp"
 #include "fcplan/scenes/synthetic.hpp"
+#include "test_support.hpp"
 
 namespace fcplan {
 namespace {
@@ -34,11 +35,8 @@ PitchRange planned_pitches(const PlannerConfig& config, const scenes::SyntheticS
 
 TEST(GimbalRange, APlanWithTheRangeMinus90ToPlus30HasNoPitchOutsideIt) {
   const scenes::SyntheticScene scene = scenes::t_junction();
-  PlannerConfig config;
+  PlannerConfig config = test::demo_config(scene);
   config.seed = 3;
-  config.scene.start_m = scene.start_m;
-  config.scene.has_ground = scene.has_ground;
-  config.scene.ground_z_m = scene.ground_z_m;
   config.trajectory.max_iterations = 30;
   // With the default gimbal the plan looks up past +30 deg: the scene needs the range.
   const PitchRange wide = planned_pitches(config, scene);

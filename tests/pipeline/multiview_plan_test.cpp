@@ -7,6 +7,7 @@
 #include "fcplan/eval/photo_views.hpp"
 #include "fcplan/pipeline/plan_scene.hpp"
 #include "fcplan/scenes/synthetic.hpp"
+#include "test_support.hpp"
 
 namespace fcplan {
 namespace {
@@ -17,11 +18,8 @@ struct PlannedRun {
 };
 
 PlannedRun plan(const scenes::SyntheticScene& scene, int min_views, bool repair) {
-  PlannerConfig config;
+  PlannerConfig config = test::demo_config(scene);
   config.seed = 3;
-  config.scene.start_m = scene.start_m;
-  config.scene.has_ground = scene.has_ground;
-  config.scene.ground_z_m = scene.ground_z_m;
   config.trajectory.max_iterations = 30;
   config.capture.min_views = min_views;
   config.capture.advanced.repair_viewpoints = repair;

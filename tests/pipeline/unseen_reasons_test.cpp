@@ -9,6 +9,7 @@
 #include "fcplan/pipeline/scene_defaults.hpp"
 #include "fcplan/pipeline/unseen_reasons.hpp"
 #include "fcplan/scenes/synthetic.hpp"
+#include "test_support.hpp"
 #include "fcplan/viewpoints/steps.hpp"
 
 namespace fcplan {
@@ -37,16 +38,14 @@ World world(std::vector<Vec3> cloud, const Vec3& start, const std::function<void
   return w;
 }
 
-// Why the cloud point nearest `probe` would be unseen with no viewpoint at all (every point is
-// then unseen; the cloud is the evaluation cloud, its own occluders).
+// Why the cloud point nearest `probe` would be unseen (the cloud is the evaluation cloud, its own
+// occluders).
 UnseenCause cause_at(const World& w, const Vec3& probe) {
-  std::size_t nearest = 0;
-  for (std::size_t i = 0; i < w.cloud.size(); ++i)
+  std::uint32_t nearest = 0;
+  for (std::uint32_t i = 0; i < w.cloud.size(); ++i)
     if ((w.cloud[i] - probe).norm() < (w.cloud[nearest] - probe).norm()) nearest = i;
   EXPECT_LT((w.cloud[nearest] - probe).norm(), 0.15) << "no cloud point at the probe";
-  const UnseenReasons r = classify_unseen(w.cloud, {}, w.cloud, w.map, w.config);
-  EXPECT_EQ(r.unseen(), w.cloud.size());
-  return static_cast<UnseenCause>(r.reason.at(nearest));
+  return unseen_causes(w.cloud, {nearest}, w.cloud, w.map, w.config).at(0);
 }
 
 std::vector<Vec3> box_surface(const Box& b, double spacing = 0.1) {
@@ -65,10 +64,7 @@ TEST(UnseenReasons, TheCountsAddUpToTheUnseenOnTheDemoStructures) {
     const scenes::SyntheticScene scene = scenes::make_scene(name);
     SurfaceCloud cloud;
     cloud.points = scene.points;
-    PlannerConfig config;
-    config.scene.start_m = scene.start_m;
-    config.scene.has_ground = scene.has_ground;
-    config.scene.ground_z_m = scene.ground_z_m;
+    const PlannerConfig config = test::demo_config(scene);
     SceneOptions options;
     options.trajectory = false;
     const ScenePlan s = plan_scene(cloud, config, options);

@@ -56,6 +56,11 @@ struct UnseenReasons {
 // `eval_points` and `viewpoints` in the local frame; `cloud` the planned cloud and `map` the
 // viewpoint stage's (ViewpointResult::map) that the admissibility is judged on; `config` the run's
 // resolved local config (eval.voxel_m set).
+// The causes of the evaluation points `unseen` (indices into `eval_points`, all of which occlude),
+// for a caller that knows which are unseen.
+std::vector<UnseenCause> unseen_causes(const std::vector<Vec3>& eval_points, const std::vector<std::uint32_t>& unseen,
+                                       const std::vector<Vec3>& cloud, const VoxelMap& map, const PlannerConfig& config);
+
 UnseenReasons classify_unseen(const std::vector<Vec3>& eval_points, const std::vector<Pose>& viewpoints,
                               const std::vector<Vec3>& cloud, const VoxelMap& map, const PlannerConfig& config);
 
