@@ -12,6 +12,7 @@
 
 #include "fcplan/core/camera.hpp"
 #include "fcplan/geometry/visibility.hpp"
+#include "fcplan/io/cloud_io.hpp"
 #include "fcplan/io/decomposition_file.hpp"
 #include "fcplan/io/plan_files.hpp"
 #include "fcplan/scenes/synthetic.hpp"
@@ -79,6 +80,7 @@ Folder make_folder(const std::string& name, bool with_cloud_in_report) {
   o.length_m = 6.0;
   f.cloud = scenes::cylinder(o).points;
   write_ascii_pcd(f.dir / "cloud.pcd", f.cloud);
+  f.cloud = io::read_cloud((f.dir / "cloud.pcd").string()).cloud.points;  // as `fcplan view` reads it
   f.east.position = Vec3(8, 0, 3);
   look_at(f.east.position, Vec3(0, 0, 3), f.east.pitch_rad, f.east.yaw_rad);
   f.west.position = Vec3(-8, 0, 3);

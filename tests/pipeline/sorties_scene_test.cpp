@@ -17,7 +17,7 @@ TEST(SortiesScene, ASortieOverTheBudgetWhenFlownIsSplitAgainUntilAllFit) {
   if (!test::require_shared("scenes/christ_full.pcd")) return;
   PlannerConfig config;
   io::apply_config_file(config, (test::source_dir() / "configs" / "christ.yaml").string());
-  config.mission.flight_budget_s = 60.0;
+  config.mission.flight_budget_s = 56.0;  // one whose split leaves a sortie over it when flown (plan-specific)
   const auto input = io::read_cloud((test::shared_dir() / "scenes" / "christ_full.pcd").string());
   SceneOptions o;
   o.evaluate = false;
@@ -27,7 +27,7 @@ TEST(SortiesScene, ASortieOverTheBudgetWhenFlownIsSplitAgainUntilAllFit) {
   EXPECT_GE(sp.resplits, 1);  // the path this test is for
   std::set<int> visited;
   for (const Sortie& so : sp.sorties) {
-    EXPECT_LE(so.duration_s(), 60.0);
+    EXPECT_LE(so.duration_s(), config.mission.flight_budget_s);
     EXPECT_TRUE(so.trajectory.violations.empty());
     for (int v : so.viewpoints) EXPECT_TRUE(visited.insert(v).second) << "viewpoint " << v << " flown twice";
   }
