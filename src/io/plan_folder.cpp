@@ -192,12 +192,13 @@ json plan_report(const ScenePlan& s, std::size_t points, const PlanSource& sourc
   report["unseen"] = unseen_json(s);
   report["coverable_coverage"] = s.unseen ? json(s.unseen->coverable_coverage()) : json(nullptr);
   if (!s.config.airspace.empty()) report["airspace"] = airspace_report(s);
-  if (const auto& f = s.shortfall)
+  if (const auto& f = s.shortfall) {
+    json shares = json::object();
+    for (int c = 0; c < kUnseenCauses; ++c) shares[unseen_cause_name(static_cast<UnseenCause>(c))] = f->share[c];
     report["coverage_shortfall"] = {{"coverage_pct", f->coverage_pct}, {"target_pct", f->target_pct},
-                                    {"unseen_shares", {{"internal", f->internal_share}, {"gimbal", f->gimbal_share},
-                                                       {"occluded", f->occluded_share}, {"airspace", f->airspace_share}}},
-                                    {"fixes", f->fixes}, {"message", f->text()}};
-  else
+                                    {"basis", f->basis},          {"unseen_shares", shares},
+                                    {"fixes", f->fixes},          {"message", f->text()}};
+  } else
     report["coverage_shortfall"] = nullptr;
   const auto& pt = plan.planning.timing;
   report["timings_ms"] = {{"read", source.read_ms},

@@ -143,7 +143,7 @@ ScenePlan plan_scene(const SurfaceCloud& cloud, const PlannerConfig& config, con
   const ViewpointResult& vr = s.plan.viewpoints;
   const double stage_pct = vr.total_points ? 100.0 * static_cast<double>(vr.covered_points) / static_cast<double>(vr.total_points) : 0.0;
   const double coverage_pct = s.metrics && s.metrics->viewpoint_coverage ? *s.metrics->viewpoint_coverage : stage_pct;
-  s.shortfall = coverage_shortfall(coverage_pct, vr, s.config);
+  s.shortfall = coverage_shortfall(coverage_pct, vr, s.unseen ? &*s.unseen : nullptr, s.config, s.bounds.extent().maxCoeff());
   return s;
 }
 
