@@ -141,16 +141,17 @@ std::array<int, 2> ring_self_intersection(const Ring& ring) {
   return {-1, -1};
 }
 
-void Airspace::translate(const Vec3& d) {
+void Airspace::translate(const Vec3& d, bool onto_local_lattice) {
+  const auto add = [&](double& v, double dv) { v = onto_local_lattice ? on_local_lattice(v + dv) : v + dv; };
   for (auto& b : keep_out_boxes_m)
-    for (int k = 0; k < 6; ++k) b[k] += d[k % 3];
+    for (int k = 0; k < 6; ++k) add(b[k], d[k % 3]);
   const auto move = [&](Ring& ring) {
-    for (auto& v : ring) v[0] += d.x(), v[1] += d.y();
+    for (auto& v : ring) add(v[0], d.x()), add(v[1], d.y());
   };
   for (auto& p : keep_out_prisms) {
     move(p.polygon);
-    p.floor_m += d.z();
-    p.ceiling_m += d.z();
+    add(p.floor_m, d.z());
+    add(p.ceiling_m, d.z());
   }
   move(fence_m);
 }

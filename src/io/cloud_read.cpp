@@ -85,16 +85,6 @@ std::vector<Vec3> sample_mesh(RawCloud& raw, const std::string& name, const Read
 
 constexpr double kFarthestCoordinateM = 1e8;
 
-// Local coordinates are rounded to the lattice of kLocalLatticeM. A cloud stored far from the
-// origin (UTM: up to 1e7 m) loses up to half an ulp there, 2^-30 m, and those last bits differ from
-// the same cloud's near the origin. The planner amplifies differences that small (a point on a
-// voxel boundary, a tie, an optimiser's stopping test): two points of Pipe 2e-10 m apart changed its
-// coverage path by 16 m. On the lattice both frames hold the same local points, bit for bit,
-// unless a value lies within 2^-30 m of a rounding midpoint. Scaling by a power of two is exact:
-// the rounding is the only inexact step.
-Vec3 on_local_lattice(const Vec3& p) {
-  return ((p / kLocalLatticeM).array().round() * kLocalLatticeM).matrix();
-}
 
 // A cloud too large for a structure in metres (units_problem) is refused by plan_scene, which
 // names it; what is only doubtful is a warning here.
@@ -138,6 +128,12 @@ CloudReadResult finish(RawCloud raw, const std::string& name, const ReadOptions&
   const Aabb box = bounds_of(points);
   unit_warnings(box, r);
   const Vec3 offset = o.offset_m ? *o.offset_m : detail::local_frame_offset(box);
+  // Onto the local lattice: a cloud stored far from the origin (UTM: up to 1e7 m) loses up to half
+  // an ulp there, 2^-30 m, and those last bits differ from the same cloud's near the origin. The
+  // planner amplifies differences that small (a point on a voxel boundary, a tie, an optimiser's
+  // stopping test): two of Pipe's points 2e-10 m apart changed its coverage path by 16 m. On the
+  // lattice both frames hold the same local points, bit for bit, unless a value lies within
+  // 2^-30 m of a rounding midpoint.
   for (Vec3& p : points) p = on_local_lattice(p - offset);
   r.cloud.points = std::move(points);
   r.cloud.offset_m = offset;

@@ -81,7 +81,7 @@ TEST_P(PcdEncodings, F8CoordinatesKeepDoublePrecision) {
   for (auto& p : pts) p += Vec3(0.123456789012, 1e-9, 7.000000000001);  // not representable in float
   const auto r = read_pcd(io::pcd_bytes(pts, rich_fields(pts.size(), GetParam(), 8)));
   // Each coordinate within half the local lattice (2^-29 m): float would lose 5e-7 m at 7 m.
-  expect_points(r.cloud.points, pts, std::sqrt(3.0) * 0.5 * io::kLocalLatticeM);
+  expect_points(r.cloud.points, pts, std::sqrt(3.0) * 0.5 * kLocalLatticeM);
 }
 
 TEST_P(PcdEncodings, NanPointsAreDroppedAndCounted) {

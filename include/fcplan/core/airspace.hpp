@@ -36,8 +36,9 @@ struct Airspace {
   std::optional<double> ceiling_m;   // the flight stays below home z + this; unset: no ceiling
 
   bool empty() const { return keep_out_boxes_m.empty() && keep_out_prisms.empty() && fence_m.empty() && !ceiling_m; }
-  // Every height moved by dz and every position by (dx, dy) (the frames of pipeline/frame.hpp).
-  void translate(const Vec3& d);
+  // Every height moved by dz and every position by (dx, dy) (the frames of pipeline/frame.hpp),
+  // rounded onto the local lattice (core/types.hpp) when moved into the local frame.
+  void translate(const Vec3& d, bool onto_local_lattice = false);
 
   template <class V> void visit(V&& v) {
     v("keep_out_boxes_m", keep_out_boxes_m); v("keep_out_prisms", keep_out_prisms); v("fence_m", fence_m);

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -41,5 +42,16 @@ struct Aabb {
 
 // Bounds of a set of points (all zero for an empty set).
 Aabb bounds_of(const std::vector<Vec3>& points);
+
+// The local frame's lattice, 2^-28 m (3.7 nm). The cloud readers round local coordinates to it,
+// and the config's positions are rounded to it on their way into the local frame: one cloud and
+// config given in two frames (near the origin, and in UTM) then hold bit-identical local values,
+// and plan alike (io/cloud_io.hpp). Scaling by a power of two is exact; the rounding is the one
+// inexact step.
+inline constexpr double kLocalLatticeM = 1.0 / 268435456.0;
+inline double on_local_lattice(double v) { return std::round(v / kLocalLatticeM) * kLocalLatticeM; }
+inline Vec3 on_local_lattice(const Vec3& p) {
+  return {on_local_lattice(p.x()), on_local_lattice(p.y()), on_local_lattice(p.z())};
+}
 
 }  // namespace fcplan

@@ -12,9 +12,9 @@
 //   frame is `local + cloud.offset_m`; every result (viewpoints, paths) is converted back the same way.
 //   ReadOptions::offset_m forces a given offset instead (to read an evaluation cloud into the frame of
 //   the input cloud).
-// - The local coordinates lie on a lattice of kLocalLatticeM (2^-28 m, 3.7 nm): the same cloud read
-//   from any frame within 1.6e7 m of the origin gives the same local points, bit for bit, and so
-//   the same plan (cloud_read.cpp says why).
+// - The local coordinates lie on the lattice of kLocalLatticeM (core/types.hpp, 2^-28 m): the same
+//   cloud read from any frame within 1.6e7 m of the origin gives the same local points, bit for
+//   bit, and so the same plan (cloud_read.cpp says why).
 // - A warning when the largest extent suggests a wrong unit (> 2 km: millimetres? < 0.5 m: too small).
 // - Anything malformed is an fcplan::InputError whose message names the file, the line (text formats)
 //   or byte offset (binary formats) and what was expected: an empty file, zero points, a truncated
@@ -34,8 +34,6 @@
 #include "fcplan/core/types.hpp"
 
 namespace fcplan::io {
-
-inline constexpr double kLocalLatticeM = 1.0 / 268435456.0;  // 2^-28 m
 
 struct ReadOptions {
   double scale = 1.0;            // multiply coordinates (0.001 for a file in millimetres)
