@@ -59,10 +59,12 @@ std::vector<DerivedValue> fit_defaults_to_scene(PlannerConfig& config, const Aab
   ViewpointConfig& vp = config.viewpoints;
 
   // Map resolution: the paper's 0.4 m at 40-100 m; finer for small structures, never finer than
-  // the point spacing allows (a voxel should hold points of one surface patch).
+  // the point spacing (a voxel should hold points of one surface patch). Not coarser either: the
+  // cover counts a voxel seen once one of its points is, and at 1.5 spacings the demo's canopy
+  // was 95.6 % covered where the cover counted 99.5 % (docs/benchmark.md, "Derived map resolution").
   if (!scene.map_resolution_m) {
     const double spacing = spacing_m > 0 ? spacing_m : size / 300.0;
-    scene.map_resolution_m = std::clamp(round_to(std::max(size / 200.0, 1.5 * spacing), 0.05), 0.05, 1.0);
+    scene.map_resolution_m = std::clamp(round_to(std::max(size / 200.0, 1.0 * spacing), 0.05), 0.05, 1.0);
     notes.push_back({"scene.map_resolution_m", number(*scene.map_resolution_m), size_text + " and point spacing"});
   }
   // Viewpoint distance: the paper's 8 m (with an 11 m range) for 70-100 m structures and 6 m for

@@ -29,7 +29,7 @@ TEST(MissionSortiesCli, ExportsOneMissionPerSortieInOrder) {
   std::filesystem::remove_all(out);
   const auto planned = test::run_cli("plan " + cloud.string() + " --out " + out.string() +
                                      " --no-view --set scene.start_m=[11.5,0,0] --set scene.has_ground=false"
-                                     " --set trajectory.max_iterations=40 --set mission.flight_budget_s=40");
+                                     " --set trajectory.max_iterations=40 --set mission.flight_budget_s=50");
   ASSERT_EQ(planned.exit_code, 0) << planned.output;
   const auto sorties = read_json(out / "sorties.json");
   const std::size_t n = sorties["sorties"].size();

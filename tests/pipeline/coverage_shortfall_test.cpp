@@ -132,17 +132,17 @@ TEST(CoverageShortfall, TheLatticeTowerReachesItsTarget) {
   EXPECT_FALSE(plan.shortfall) << plan.shortfall->text();
 }
 
-// The canopy at the derived 0.4 m map misses its target, and the warning points at the map: the
-// same scene on a 0.25 m map reaches it and says nothing.
-TEST(CoverageShortfall, TheCanopyWarnsAndAFinerMapFixesIt) {
-  const ScenePlan coarse = plan_demo_scene(scenes::canopy());
+// The canopy on a 0.4 m map (the derivation's before it followed the point spacing) misses its
+// target, and the warning points at the map; at the derived 0.25 m it reaches it and says nothing.
+TEST(CoverageShortfall, TheCanopyWarnsOnACoarseMapAndTheDerivedOneFixesIt) {
+  const ScenePlan coarse = plan_demo_scene(scenes::canopy(), [](PlannerConfig& c) { c.scene.map_resolution_m = 0.4; });
   ASSERT_TRUE(coarse.shortfall) << *coarse.metrics->viewpoint_coverage;
   EXPECT_GT(coarse.shortfall->of(UnseenCause::kNotChosen), 0.5) << coarse.shortfall->text();
   EXPECT_TRUE(has(coarse.shortfall->fixes.front(), "a finer scene.map_resolution_m (now 0.4 m)")) << coarse.shortfall->text();
-  const ScenePlan fine = plan_demo_scene(scenes::canopy(), [](PlannerConfig& c) { c.scene.map_resolution_m = 0.25; });
-  ASSERT_TRUE(fine.metrics && fine.metrics->viewpoint_coverage);
-  EXPECT_GT(*fine.metrics->viewpoint_coverage, 98.5);
-  EXPECT_FALSE(fine.shortfall) << fine.shortfall->text();
+  const ScenePlan derived = plan_demo_scene(scenes::canopy());
+  ASSERT_TRUE(derived.metrics && derived.metrics->viewpoint_coverage);
+  EXPECT_GT(*derived.metrics->viewpoint_coverage, 98.5);
+  EXPECT_FALSE(derived.shortfall) << derived.shortfall->text();
 }
 
 }  // namespace

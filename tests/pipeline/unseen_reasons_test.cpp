@@ -5,6 +5,7 @@
 #include <functional>
 #include <numeric>
 
+#include "fcplan/pipeline/coverage_shortfall.hpp"
 #include "fcplan/pipeline/plan_scene.hpp"
 #include "fcplan/pipeline/scene_defaults.hpp"
 #include "fcplan/pipeline/unseen_reasons.hpp"
@@ -59,7 +60,7 @@ std::vector<Vec3> box_surface(const Box& b, double spacing = 0.1) {
 const Box kPlate{Vec3(-4, -4, 4.8), Vec3(4, 4, 5.2), true};
 const Vec3 kTopCentre(0.0, 0.0, 5.2), kBottomCentre(0.0, 0.0, 4.8);
 
-TEST(UnseenReasons, TheCountsAddUpToTheUnseenOnTheDemoStructures) {
+TEST(UnseenReasons, TheCountsAddUpAndTheCoverableIsCoveredOnTheDemoStructures) {
   for (const char* name : {"box_girder", "canopy", "lattice_tower"}) {
     const scenes::SyntheticScene scene = scenes::make_scene(name);
     SurfaceCloud cloud;
@@ -78,6 +79,11 @@ TEST(UnseenReasons, TheCountsAddUpToTheUnseenOnTheDemoStructures) {
     EXPECT_NEAR(100.0 * static_cast<double>(u.seen) / static_cast<double>(u.points), *s.metrics->viewpoint_coverage, 1e-9)
         << name;
     EXPECT_GE(u.coverable_coverage(), *s.metrics->viewpoint_coverage) << name;
+    // Issue 23's target: what a flight can see is covered, and no warning is due.
+    EXPECT_GE(u.coverable_coverage(), 99.0) << name;
+    EXPECT_EQ(static_cast<bool>(s.shortfall),
+              *s.metrics->viewpoint_coverage < 100.0 * config.viewpoints.coverage_target - kShortfallMarginPct)
+        << name;
   }
 }
 
