@@ -206,6 +206,31 @@ void write_photos_csv(const std::string& path, const std::vector<PhotoRow>& rows
   write_text_file(path, s);
 }
 
+std::vector<UnseenRow> read_unseen_csv(const std::string& path) {
+  std::vector<UnseenRow> out;
+  read_csv(path, {"point", "x", "y", "z", "reason"}, [&](const std::vector<double>& v, int line) {
+    UnseenRow r;
+    const int point = as_int(v[0], path, line, "point");
+    if (point < 0) throw InputError(path + ":" + std::to_string(line) + ": column \"point\" must be a point index (>= 0)");
+    r.point = static_cast<std::uint32_t>(point);
+    r.position = Vec3(v[1], v[2], v[3]);
+    r.reason = as_int(v[4], path, line, "reason");
+    if (r.reason < 0 || r.reason > 5)
+      throw InputError(path + ":" + std::to_string(line) + ": column \"reason\" must be 0 to 5 (not_chosen, gimbal, "
+                       "clearance, airspace, enclosed, occluded_everywhere), got " + std::to_string(r.reason));
+    out.push_back(r);
+  });
+  return out;
+}
+
+void write_unseen_csv(const std::string& path, const std::vector<UnseenRow>& rows) {
+  std::string s = "point,x,y,z,reason\n";
+  for (const auto& r : rows)
+    s += std::to_string(r.point) + "," + fmt(r.position.x()) + "," + fmt(r.position.y()) + "," + fmt(r.position.z()) +
+         "," + std::to_string(r.reason) + "\n";
+  write_text_file(path, s);
+}
+
 std::vector<TimedPose> read_fcplanner_trajectory(const std::string& path) {
   std::ifstream in = open_or_throw(path);
   std::vector<TimedPose> out;

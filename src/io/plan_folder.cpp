@@ -254,6 +254,15 @@ PlanFolderResult write_plan_folder(const std::filesystem::path& out_dir, const S
   const json report = plan_report(s, cloud.points.size(), source);
   write_text_file(dir.path("report.json"), report.dump(1) + "\n");
   write_decomposition_json(dir.path("decomposition.json"), sk, plan.decomposition.decomposition);
+  // The unseen points' reasons, when the evaluation cloud is the planned one (the view colours them).
+  const bool reasons_on_cloud = s.unseen && source.eval_path.empty() && s.unseen->reason.size() == cloud.points.size();
+  if (reasons_on_cloud) {
+    std::vector<UnseenRow> rows;
+    for (std::size_t i = 0; i < cloud.points.size(); ++i)
+      if (s.unseen->reason[i] != UnseenReasons::kSeen)
+        rows.push_back({static_cast<std::uint32_t>(i), frame.to_input(cloud.points[i]), s.unseen->reason[i]});
+    write_unseen_csv(dir.path("unseen.csv").string(), rows);
+  }
 
   if (options.view) {
     ViewData view;
@@ -272,6 +281,7 @@ PlanFolderResult write_plan_folder(const std::filesystem::path& out_dir, const S
       for (const Photo& p : plan.photos->photos) view.photos.push_back({p.t_s, p.pose});
     view.report = report_figures(report);
     view.set_airspace(s.local_config.airspace, s.local_config.scene.start_m->z(), report);
+    if (reasons_on_cloud) view.unseen_reason = s.unseen->reason;
     add_visibility(view, s.local_config);
     write_view_html(dir.path("view.html"), view);
   }

@@ -9,6 +9,7 @@
 #include "fcplan/eval/photo_views.hpp"
 #include "fcplan/geometry/kdtree.hpp"
 #include "fcplan/pipeline/scene_defaults.hpp"
+#include "fcplan/pipeline/unseen_reasons.hpp"
 #include "fcplan/io/cloud_io.hpp"
 #include "fcplan/io/decomposition_file.hpp"
 #include "fcplan/io/plan_files.hpp"
@@ -178,6 +179,20 @@ PlanFolderView read_plan_view(const fs::path& dir, std::string cloud_path, const
     }
   } else {
     missing("photos.csv");
+  }
+  if (fs::exists(dir / "unseen.csv")) {
+    const std::vector<UnseenRow> rows = read_unseen_csv((dir / "unseen.csv").string());
+    d.unseen_reason.assign(d.points.size(), UnseenReasons::kSeen);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const UnseenRow& r = rows[k];
+      if (r.point >= d.points.size() || (r.position - offset - d.points[r.point]).norm() > 1e-3) {
+        out.notes.push_back("unseen.csv row " + std::to_string(k + 2) + " names a point that is not the cloud's point " +
+                            std::to_string(r.point) + " (evaluated on another cloud?): the reasons are not shown");
+        d.unseen_reason.clear();
+        break;
+      }
+      d.unseen_reason[r.point] = static_cast<std::uint8_t>(r.reason);
+    }
   }
   if (fs::exists(dir / "decomposition.json")) {
     const DecompositionFile dec = read_decomposition_json(dir / "decomposition.json");

@@ -7,6 +7,7 @@
 
 #include "fcplan/core/error.hpp"
 #include "fcplan/io/output_dir.hpp"
+#include "fcplan/pipeline/unseen_reasons.hpp"
 #include "view_template.hpp"
 
 namespace fcplan::io {
@@ -76,6 +77,10 @@ void validate(const ViewData& d) {
   require_per(d.point_subspace, d.points.size(), "point_subspace", "point");
   require_per(d.first_seen_s, d.points.size(), "first_seen_s", "point");
   require_per(d.photo_views, d.points.size(), "photo_views", "point");
+  require_per(d.unseen_reason, d.points.size(), "unseen_reason", "point");
+  for (std::uint8_t r : d.unseen_reason)
+    require(r < kUnseenCauses || r == UnseenReasons::kSeen,
+            "unseen_reason holds " + std::to_string(r) + "; give an UnseenCause or UnseenReasons::kSeen (255)");
   for (std::size_t i = 1; i < d.photos.size(); ++i)
     require(d.photos[i].t_s >= d.photos[i - 1].t_s, "photo times must not decrease (photo " + std::to_string(i) + ")");
   for (double t : d.first_seen_s) require(!std::isnan(t), "first_seen_s holds NaN; use +infinity for never seen");
@@ -98,15 +103,22 @@ void validate(const ViewData& d) {
 }
 
 json cloud_json(const ViewData& d) {
-  Packed pos("f32"), sub("i32"), seen("f32"), views("u32");
+  Packed pos("f32"), sub("i32"), seen("f32"), views("u32"), why("u32");
   for (const Vec3& p : d.points) pos.add_vec(p);
   for (int s : d.point_subspace) sub.add_i32(s);
   for (double t : d.first_seen_s) seen.add_f32(t);  // +inf stays +inf in float32
   for (std::uint16_t v : d.photo_views) views.add(v);
+  for (std::uint8_t r : d.unseen_reason) why.add(r);
   json j = {{"positions", pos.to_json()}};
   if (!d.point_subspace.empty()) j["subspace"] = sub.to_json();
   if (!d.first_seen_s.empty()) j["first_seen_s"] = seen.to_json();
   if (!d.photo_views.empty()) j["photo_views"] = views.to_json();
+  if (!d.unseen_reason.empty()) {
+    j["unseen_reason"] = why.to_json();
+    json names = json::array();
+    for (int c = 0; c < kUnseenCauses; ++c) names.push_back(unseen_cause_name(static_cast<UnseenCause>(c)));
+    j["unseen_reason_names"] = names;  // the page's legend, in UnseenCause order
+  }
   return j;
 }
 

@@ -143,6 +143,24 @@ TEST(ViewCommand, RebuildsViewHtmlWithFirstSeenTimes) {
   EXPECT_EQ(floats(d["skeleton"]["vertices"]).size(), 6u);
 }
 
+// unseen.csv: each listed point gets its reason on the page, the rest 255 (seen); a row that names
+// a point the cloud does not hold there drops the reasons with a note rather than misplace them.
+TEST(ViewCommand, UnseenReasonsFromUnseenCsv) {
+  const Folder f = make_folder("viewcmd-unseen", true);
+  io::write_unseen_csv((f.dir / "unseen.csv").string(), {{3, f.cloud[3], 4}, {10, f.cloud[10], 2}});
+  const std::string cmd = test::cli() + " -q view " + f.dir.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto why = words(data_block(read_text(f.dir / "view.html"))["cloud"]["unseen_reason"]);
+  ASSERT_EQ(why.size(), f.cloud.size());
+  for (std::size_t i = 0; i < why.size(); ++i) EXPECT_EQ(why[i], i == 3 ? 4u : i == 10 ? 2u : 255u) << "point " << i;
+
+  io::write_unseen_csv((f.dir / "unseen.csv").string(), {{3, f.cloud[3] + Vec3(0, 0, 1), 4}});
+  const test::CliRun r = test::run_cli("view " + f.dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("unseen.csv row 2 names a point that is not the cloud's point 3"), std::string::npos) << r.output;
+  EXPECT_FALSE(data_block(read_text(f.dir / "view.html"))["cloud"].contains("unseen_reason"));
+}
+
 TEST(ViewCommand, NeedsTheCloud) {
   const Folder f = make_folder("viewcmd2", false);
   const std::string cmd = test::cli() + " -q view " + f.dir.string() + " 2> " + (f.dir / "err.txt").string();

@@ -50,6 +50,27 @@ TEST(PlanFiles, PhotosRoundTripAndOrder) {
   EXPECT_THROW(io::read_photos_csv((d / "bad.csv").string()), InputError);
 }
 
+TEST(PlanFiles, UnseenRoundTripAndBadReasonsAreNamed) {
+  const auto d = test::temp_dir("planfiles_unseen");
+  io::write_unseen_csv((d / "unseen.csv").string(), {{7, Vec3(500001.5, 4000000.25, -3), 4}, {12, Vec3(0, 0, 0), 0}});
+  const auto back = io::read_unseen_csv((d / "unseen.csv").string());
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].point, 7u);
+  EXPECT_EQ(back[0].position, Vec3(500001.5, 4000000.25, -3));
+  EXPECT_EQ(back[0].reason, 4);
+  EXPECT_EQ(back[1].reason, 0);
+  write(d / "bad.csv", "point,x,y,z,reason\n3,0,0,0,9\n");
+  try {
+    io::read_unseen_csv((d / "bad.csv").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"reason\" must be 0 to 5"), std::string::npos) << e.what();
+  }
+  write(d / "negative.csv", "point,x,y,z,reason\n-1,0,0,0,1\n");
+  EXPECT_THROW(io::read_unseen_csv((d / "negative.csv").string()), InputError);
+}
+
 TEST(PlanFiles, ColumnsInAnyOrderAndExtraColumns) {
   const auto d = test::temp_dir("planfiles2");
   write(d / "v.csv", "subspace,yaw,pitch,z,y,x,score\n1,0.5,0.25,3,2,1,9\n");

@@ -124,6 +124,20 @@ TEST(ViewHtml, PhotosAndThePhotosThatSeeEachPoint) {
   EXPECT_EQ(ints(j["cloud"]["photo_views"]), (std::vector<int>{2, 0, 700}));
 }
 
+TEST(ViewHtml, WhyEachPointIsUnseen) {
+  io::ViewData d = small_plan();
+  EXPECT_FALSE(data_of(io::view_html(d))["cloud"].contains("unseen_reason"));  // unknown: no colouring
+  d.unseen_reason = {255, 4, 0};
+  const json j = data_of(io::view_html(d));
+  EXPECT_EQ(ints(j["cloud"]["unseen_reason"]), (std::vector<int>{255, 4, 0}));
+  EXPECT_EQ(j["cloud"]["unseen_reason_names"][4], "enclosed");
+  EXPECT_EQ(j["cloud"]["unseen_reason_names"].size(), 6u);
+  d.unseen_reason = {255, 6, 0};  // 6 is no reason
+  EXPECT_THROW(io::view_html(d), InputError);
+  d.unseen_reason = {255, 4};  // one short
+  EXPECT_THROW(io::view_html(d), InputError);
+}
+
 TEST(ViewHtml, AddVisibilityCountsThePhotosThatSeeEachPoint) {
   // A wall in the plane x = 0, facing +x; three photos look at its centre from 6 m, a fourth one
   // from the same place looks away. The wall's centre is seen by exactly three.

@@ -18,6 +18,10 @@ export const SEEN = '#3ecf8e';
 // Photos that see a point: none (red), one, two, three or more (green: what photogrammetry needs).
 export const PHOTO_VIEWS = ['#ff4d4f', '#f97316', '#facc15', '#3ecf8e'];
 export const PHOTO_MARK = '#ffd23f';  // a photo on the timeline
+// Why no viewpoint sees a point, in UnseenCause order (pipeline/unseen_reasons.hpp): what a setting
+// can fix is warm, what no flight can see is cool; a point the viewpoints see stays dim.
+export const REASONS = ['#ff4d4f', '#facc15', '#f97316', '#c084fc', '#60a5fa', '#2dd4d4'];
+export const REASON_SEEN = '#3b424c';
 export const UNSEEN = '#ff4d4f';
 export const NOT_YET = '#4a515c';
 export const FORBIDDEN = '#c084fc';  // seen only from forbidden space (the airspace)

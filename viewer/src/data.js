@@ -57,6 +57,8 @@ export function readPlanData(doc = document) {
       subspace: cloud.subspace || null,
       firstSeen: cloud.first_seen_s || null,
       photoViews: cloud.photo_views || null,  // per point: photos that see it (null = unknown)
+      unseenReason: cloud.unseen_reason || null,  // per point: why no viewpoint sees it (255: seen)
+      reasonNames: cloud.unseen_reason_names || [],
       airspaceOnly: air.only_points || EMPTY_U32,  // seen only from forbidden space
     },
     airspace: { edges: air.edges || EMPTY_F32 },  // the limits' outlines, pairs of ends

@@ -83,13 +83,15 @@ attribute vec3 baseColor;
 attribute float firstSeen;
 attribute float forbidden;  // 1: seen only from forbidden space (the airspace)
 attribute float photoViews; // photos that see the point, at most 3
+attribute float reason;     // why no viewpoint sees the point (0-5), or 6: seen
 uniform float uTime;      // the playhead (s)
 uniform float uTimeline;  // 1 while the playhead is before the end of the flight
-uniform float uMode;      // 0: subspace colours, 1: seen / unseen, 2: photos that see it
+uniform float uMode;      // 0: subspace colours, 1: seen / unseen, 2: photos that see it, 3: why unseen
 uniform float uSize;      // point diameter (m)
 uniform float uScale;     // drawing-buffer pixels per metre at unit depth
 uniform vec3 uSeen, uUnseen, uNotYet, uForbidden;
 uniform vec3 uViews[4];   // 0, 1, 2, 3 or more photos
+uniform vec3 uReasons[7]; // the six reasons, then seen
 uniform vec2 uDepth;      // view depth of the scene's near and far side
 varying vec3 vColor;
 varying float vShade;
@@ -105,9 +107,10 @@ void main() {
   bool never = firstSeen > 1e29;
   vec3 c = uMode < 0.5 ? baseColor : (never ? (forbidden > 0.5 ? uForbidden : uUnseen) : uSeen);
   if (uMode > 1.5) c = uViews[int(clamp(photoViews, 0.0, 3.0) + 0.5)];
+  if (uMode > 2.5) c = uReasons[int(clamp(reason, 0.0, 6.0) + 0.5)];
   // On the timeline a point keeps its colour once a pose has seen it; before that it is grey
-  // (a point no pose ever sees stays red in the seen / unseen colouring). The photo colouring is
-  // the whole schedule's: the timeline does not change it.
+  // (a point no pose ever sees stays red in the seen / unseen colouring). The photo colouring and
+  // the reasons are the whole plan's: the timeline does not change them.
   if (uTimeline > 0.5 && firstSeen > uTime && uMode < 1.5 && !(uMode > 0.5 && never)) c = uNotYet;
   vColor = c;
 }`;
@@ -148,6 +151,9 @@ export function makeCloud(cloud) {
   const views = new Float32Array(n);
   if (cloud.photoViews) for (let i = 0; i < n && i < cloud.photoViews.length; i++) views[i] = Math.min(3, cloud.photoViews[i]);
   geo.setAttribute('photoViews', new THREE.BufferAttribute(views, 1));
+  const reason = new Float32Array(n).fill(6);
+  if (cloud.unseenReason) for (let i = 0; i < n && i < cloud.unseenReason.length; i++) if (cloud.unseenReason[i] < 6) reason[i] = cloud.unseenReason[i];
+  geo.setAttribute('reason', new THREE.BufferAttribute(reason, 1));
   const spacing = estimateSpacing(cloud.positions);
   geo.setAttribute('normal', new THREE.BufferAttribute(estimateNormals(cloud.positions, 2.5 * spacing), 3));
   performance.mark('fcplan:normals');
@@ -160,6 +166,7 @@ export function makeCloud(cloud) {
       uSeen: { value: new THREE.Color(C.SEEN) }, uUnseen: { value: new THREE.Color(C.UNSEEN) },
       uNotYet: { value: new THREE.Color(C.NOT_YET) }, uForbidden: { value: new THREE.Color(C.FORBIDDEN) }, uDepth: { value: new THREE.Vector2(0, 1) },
       uViews: { value: C.PHOTO_VIEWS.map((c) => new THREE.Color(c)) },
+      uReasons: { value: [...C.REASONS, C.REASON_SEEN].map((c) => new THREE.Color(c)) },
     },
   });
   const object = new THREE.Points(geo, material);
@@ -167,7 +174,7 @@ export function makeCloud(cloud) {
   const u = material.uniforms;
   return {
     object, spacing,
-    setMode(mode) { u.uMode.value = mode === 'seen' ? 1 : mode === 'photos' ? 2 : 0; },
+    setMode(mode) { u.uMode.value = { seen: 1, photos: 2, reasons: 3 }[mode] ?? 0; },
     setTime(t, active) { u.uTime.value = t; u.uTimeline.value = active ? 1 : 0; },
     setPixelScale(s) { u.uScale.value = s; },
     setDepthRange(near, far) { u.uDepth.value.set(near, far); },

@@ -246,11 +246,17 @@ function start() {
   }
   P.fillLayers(layers, setLayer);
 
+  // How many points each reason holds, for the legend of the "why unseen" colouring.
+  let reasonCounts = null;
+  if (data.cloud.unseenReason) {
+    reasonCounts = new Array(data.cloud.reasonNames.length).fill(0);
+    for (const r of data.cloud.unseenReason) if (r < reasonCounts.length) reasonCounts[r]++;
+  }
   const legend = () => P.fillLegend({
     mode: state.mode, subspaces, vmax, hasSkeleton: data.skeleton.joints.length > 0, hasTimeline: flight.known,
     hasPath: data.path.positions.length > 0, hasTrajectory: flight.count > 1,
     hasForbidden: data.cloud.airspaceOnly.length > 0, photos: data.photos.t.length,
-    hasPhotoViews: !!data.cloud.photoViews,
+    hasPhotoViews: !!data.cloud.photoViews, reasonCounts, reasonNames: data.cloud.reasonNames,
   });
   function setMode(mode) {
     state.mode = mode;
@@ -266,6 +272,10 @@ function start() {
     $('colour-photos').parentElement.title = data.photos.t.length
       ? 'Over a million points: the page leaves out how many photos see each point'
       : 'The plan has no photos.csv';
+  }
+  if (!data.cloud.unseenReason) {
+    $('colour-reasons').disabled = true;
+    $('colour-reasons').parentElement.title = 'The plan has no unseen.csv (not evaluated, or evaluated on another cloud)';
   }
   legend();
 

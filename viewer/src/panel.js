@@ -93,10 +93,15 @@ function swatch(colour) {
 }
 
 export function fillLegend({ mode, subspaces, vmax, hasSkeleton, hasTimeline, hasPath, hasTrajectory, hasForbidden,
-  photos = 0, hasPhotoViews = false }) {
+  photos = 0, hasPhotoViews = false, reasonCounts = null, reasonNames = [] }) {
   const box = $('legend');
   box.replaceChildren();
-  if (mode === 'photos' && hasPhotoViews) {
+  if (mode === 'reasons' && reasonCounts) {
+    box.append(el('div', {}, 'Why no viewpoint sees a point'));
+    reasonNames.forEach((name, k) => box.append(el('div', { class: 'row' }, swatch(C.REASONS[k]),
+      `${name.replace(/_/g, ' ')} (${fmt(reasonCounts[k], 0)})`)));
+    box.append(el('div', { class: 'row' }, swatch(C.REASON_SEEN), 'seen by a viewpoint'));
+  } else if (mode === 'photos' && hasPhotoViews) {
     box.append(el('div', {}, `Photos that see a point (of ${photos})`));
     ['none', '1', '2', '3 or more'].forEach((label, k) => box.append(el('div', { class: 'row' }, swatch(C.PHOTO_VIEWS[k]), label)));
   } else if (mode === 'seen') {
@@ -113,7 +118,7 @@ export function fillLegend({ mode, subspaces, vmax, hasSkeleton, hasTimeline, ha
   } else {
     box.append(el('div', { class: 'row' }, swatch(C.subspaceColour(-1)), 'cloud (no decomposition in the plan)'));
   }
-  if (hasTimeline && mode !== 'photos') box.append(el('div', { class: 'row' }, swatch(C.NOT_YET), 'not seen yet (timeline)'));
+  if (hasTimeline && mode !== 'photos' && mode !== 'reasons') box.append(el('div', { class: 'row' }, swatch(C.NOT_YET), 'not seen yet (timeline)'));
   if (photos > 0) box.append(el('div', { class: 'row' }, el('span', { class: 'sw', style: `background:${C.PHOTO_MARK};width:3px` }),
     `photo (${photos}, ticks under the timeline)`));
   if (hasSkeleton) {

@@ -264,6 +264,11 @@ int main(int argc, char** argv) {
     seen += d.first_seen_s[i] < inf;
     seen_vp += seen_by_viewpoints[i];
   }
+  // Why the viewpoints miss a point, by a rule a test can see: within 0.5 m of the ground it faces
+  // the ground (enclosed, 4), anything else a safe pose would have seen (not_chosen, 0).
+  d.unseen_reason.assign(scene.points.size(), 255);
+  for (std::size_t i = 0; i < scene.points.size(); ++i)
+    if (!seen_by_viewpoints[i]) d.unseen_reason[i] = scene.points[i].z() < scene.ground_z_m + 0.5 ? 4 : 0;
   const double n = static_cast<double>(scene.points.size());
   d.report = {
       {"schema_version", 1},

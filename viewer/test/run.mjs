@@ -165,6 +165,17 @@ async function run() {
     } else {
       console.log('note: this page has no per-point photo views (no photos.csv): photo colouring not checked');
     }
+    // The unseen points coloured by why no viewpoint sees them, with the reasons' counts.
+    if (!(await page.isDisabled('#colour-reasons'))) {
+      await page.click('#colour-mode label:has(#colour-reasons)');
+      const reasons = await shot('colour-reasons');
+      check(changed(base, reasons) > 0.001, 'colouring by why a point is unseen changes the picture');
+      const text = await page.textContent('#legend');
+      check(text.includes('Why no viewpoint sees a point') && text.includes('not chosen') && text.includes('enclosed'),
+        'the legend names the reasons');
+    } else {
+      console.log('note: this page has no unseen reasons (no unseen.csv): reason colouring not checked');
+    }
     await page.click('#colour-mode label:has(#colour-subspace)');
 
     // Hovering a viewpoint shows its tooltip and highlights its frustum.

@@ -10,6 +10,7 @@
 // or a non-finite value is an InputError naming the file, the line and the column.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,18 @@ void write_trajectory_csv(const std::string& path, const std::vector<TrajectoryS
 // naming the line, since every consumer (render, export) takes the photos in flight order.
 std::vector<PhotoRow> read_photos_csv(const std::string& path);
 void write_photos_csv(const std::string& path, const std::vector<PhotoRow>& rows);
+
+// unseen.csv: the evaluation points no viewpoint sees, with why (pipeline/unseen_reasons.hpp):
+// `point` indexes the evaluation cloud, x, y, z in the input frame, `reason` the UnseenCause code
+// (0 not_chosen, 1 gimbal, 2 clearance, 3 airspace, 4 enclosed, 5 occluded_everywhere), numeric
+// so that a point-cloud tool loads it as a scalar field.
+struct UnseenRow {
+  std::uint32_t point = 0;
+  Vec3 position = Vec3::Zero();
+  int reason = 0;
+};
+std::vector<UnseenRow> read_unseen_csv(const std::string& path);
+void write_unseen_csv(const std::string& path, const std::vector<UnseenRow>& rows);
 
 // The original implementation's trajectory files (../shared/reference/fc-planner/*.txt).
 std::vector<TimedPose> read_fcplanner_trajectory(const std::string& path);

@@ -61,6 +61,11 @@ struct ViewData {
   std::vector<TimedPose> photos;
   std::vector<std::uint16_t> photo_views;
 
+  // Per cloud point, why no viewpoint sees it (pipeline/unseen_reasons.hpp: an UnseenCause, or
+  // UnseenReasons::kSeen for a point seen or left out of the classification's sample), for the
+  // cloud's "why unseen" colouring; empty when unknown.
+  std::vector<std::uint8_t> unseen_reason;
+
   // Points reconstructed from the flight's photos (`fcplan view --recon`, local frame), each with
   // its distance to the nearest cloud point; both empty when there is no reconstruction.
   std::vector<Vec3> reconstruction;
