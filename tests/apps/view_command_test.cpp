@@ -12,6 +12,7 @@
 
 #include "fcplan/core/camera.hpp"
 #include "fcplan/geometry/visibility.hpp"
+#include "fcplan/io/cloud_io.hpp"
 #include "fcplan/io/decomposition_file.hpp"
 #include "fcplan/io/plan_files.hpp"
 #include "fcplan/scenes/synthetic.hpp"
@@ -79,6 +80,7 @@ Folder make_folder(const std::string& name, bool with_cloud_in_report) {
   o.length_m = 6.0;
   f.cloud = scenes::cylinder(o).points;
   write_ascii_pcd(f.dir / "cloud.pcd", f.cloud);
+  f.cloud = io::read_cloud((f.dir / "cloud.pcd").string()).cloud.points;  // as `fcplan view` reads it
   f.east.position = Vec3(8, 0, 3);
   look_at(f.east.position, Vec3(0, 0, 3), f.east.pitch_rad, f.east.yaw_rad);
   f.west.position = Vec3(-8, 0, 3);
@@ -139,6 +141,24 @@ TEST(ViewCommand, RebuildsViewHtmlWithFirstSeenTimes) {
   EXPECT_EQ(words(d["viewpoints"]["seen_points"]), (std::vector<std::uint32_t>{static_cast<std::uint32_t>(at0)}));
   EXPECT_EQ(floats(d["trajectory"]["speed_mps"])[2], 1.5f);
   EXPECT_EQ(floats(d["skeleton"]["vertices"]).size(), 6u);
+}
+
+// unseen.csv: each listed point gets its reason on the page, the rest 255 (seen); a row that names
+// a point the cloud does not hold there drops the reasons with a note rather than misplace them.
+TEST(ViewCommand, UnseenReasonsFromUnseenCsv) {
+  const Folder f = make_folder("viewcmd-unseen", true);
+  io::write_unseen_csv((f.dir / "unseen.csv").string(), {{3, f.cloud[3], 4}, {10, f.cloud[10], 2}});
+  const std::string cmd = test::cli() + " -q view " + f.dir.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto why = words(data_block(read_text(f.dir / "view.html"))["cloud"]["unseen_reason"]);
+  ASSERT_EQ(why.size(), f.cloud.size());
+  for (std::size_t i = 0; i < why.size(); ++i) EXPECT_EQ(why[i], i == 3 ? 4u : i == 10 ? 2u : 255u) << "point " << i;
+
+  io::write_unseen_csv((f.dir / "unseen.csv").string(), {{3, f.cloud[3] + Vec3(0, 0, 1), 4}});
+  const test::CliRun r = test::run_cli("view " + f.dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("unseen.csv row 2 names a point that is not the cloud's point 3"), std::string::npos) << r.output;
+  EXPECT_FALSE(data_block(read_text(f.dir / "view.html"))["cloud"].contains("unseen_reason"));
 }
 
 TEST(ViewCommand, NeedsTheCloud) {
