@@ -319,15 +319,20 @@ io::Mission build(const ExportFlags& f, const io::PlanFolder& plan, const io::Ge
   Trajectory trajectory = *plan.trajectory;
   trajectory.set_pitch_range(std::max(trajectory.pitch_min_rad(), deg2rad(options.gimbal_pitch_min_deg)),
                              std::min(trajectory.pitch_max_rad(), deg2rad(options.gimbal_pitch_max_deg)));
-  const mission::FollowPath path = mission::follow_trajectory(trajectory, photos, clearance->legs(), config);
+  // Photos evenly spaced between two waypoint photos are the camera's own (a run), not waypoints.
+  const mission::PhotoTriggers triggers = mission::photo_triggers(photos);
+  std::vector<mission::Photo> anchors;
+  for (int a : triggers.anchors) anchors.push_back(photos[static_cast<std::size_t>(a)]);
+  const mission::FollowPath path = mission::follow_trajectory(trajectory, anchors, clearance->legs(), config);
   spdlog::info("following the trajectory: {} waypoints within {:.2f} m of it (tolerance {} m), legs at least {:.2f} m "
-               "from the cloud; {} photos at {}",
+               "from the cloud; {} photos at {}, {} of them at waypoints and {} taken by the camera's interval runs",
                path.waypoints.size(), path.max_deviation_m, f.follow_tolerance_m, path.min_leg_clearance_m,
-               photos.size(), photos_from == "photos.csv" ? "the rows of photos.csv" : "the viewpoints");
+               photos.size(), photos_from == "photos.csv" ? "the rows of photos.csv" : "the viewpoints",
+               anchors.size(), triggers.triggered());
   if (path.forced_legs > 0)
     spdlog::warn("leg_clearance: {} stretches of a few centimetres fail the leg test where the trajectory itself runs; "
                  "kept as the trajectory flies them", path.forced_legs);
-  return io::build_follow_mission(plan, path, photos, photos_from, georef, options);
+  return io::build_follow_mission(plan, path, photos, photos_from, georef, options, &triggers);
 }
 
 // One flight's mission files in DIR: mission<suffix>.plan|kmz|kml, setpoints<suffix>.csv and

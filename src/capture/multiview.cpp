@@ -128,7 +128,7 @@ MultiViewPhotos add_photos_for_views(PhotoSchedule& schedule, const TimedFlight&
         out_of_play[j] = 1;
     };
     const std::vector<int> picks = greedy_k_cover(problem, candidates, excludes);
-    for (int i : picks) schedule.photos.push_back({when[i], flight.samples[sample[i]].pose, -1});
+    for (int i : picks) schedule.photos.push_back({when[i], flight.samples[sample[i]].pose, -1, true});
     std::stable_sort(schedule.photos.begin(), schedule.photos.end(),
                      [](const Photo& a, const Photo& b) { return a.t_s < b.t_s; });
     out.added = static_cast<int>(picks.size());

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "fcplan/core/angles.hpp"
+
 namespace fcplan {
 namespace {
 
@@ -181,6 +183,42 @@ std::vector<Photo> interval_schedule(const TimedFlight& flight, double interval,
   return out;
 }
 
+// The flight's pose at time t, between its samples (linear; yaw the shorter way): the samples are
+// 0.1 s apart, a few millimetres of flight either side.
+Pose pose_at(const std::vector<TimedPose>& samples, double t) {
+  const auto after = std::lower_bound(samples.begin(), samples.end(), t,
+                                      [](const TimedPose& s, double at) { return s.t_s < at; });
+  if (after == samples.begin()) return samples.front().pose;
+  if (after == samples.end()) return samples.back().pose;
+  const TimedPose& a = *(after - 1);
+  const TimedPose& b = *after;
+  const double u = (t - a.t_s) / std::max(b.t_s - a.t_s, 1e-12);
+  Pose p;
+  p.position = a.pose.position + u * (b.pose.position - a.pose.position);
+  p.pitch_rad = a.pose.pitch_rad + u * (b.pose.pitch_rad - a.pose.pitch_rad);
+  p.yaw_rad = a.pose.yaw_rad + u * angle_diff(b.pose.yaw_rad, a.pose.yaw_rad);
+  return p;
+}
+
+// Photos the schedule must take at their instants: each viewpoint's, the first and the last, and
+// those added for multi-view coverage (chosen for the points they see).
+bool fixed_instant(const std::vector<Photo>& photos, std::size_t k) {
+  return k == 0 || k + 1 == photos.size() || photos[k].viewpoint >= 0;
+}
+
+// The overlap statistics of consecutive photos (PhotoSchedule::min_overlap, short_overlaps).
+void overlap_figures(PhotoSchedule& s, const FootprintSampler& sampler, double goal) {
+  std::vector<std::vector<Vec3>> fp(s.photos.size());
+  tbb::parallel_for(std::size_t{0}, s.photos.size(), [&](std::size_t k) { fp[k] = sampler.footprint(s.photos[k].pose); });
+  s.min_overlap = 1.0;
+  s.short_overlaps = 0;
+  for (std::size_t k = 1; k < s.photos.size(); ++k) {
+    const double o = sampler.overlap(s.photos[k - 1].pose, fp[k - 1], s.photos[k].pose, fp[k]);
+    s.min_overlap = std::min(s.min_overlap, o);
+    s.short_overlaps += o < goal;
+  }
+}
+
 }  // namespace
 
 FootprintSampler::FootprintSampler(const SparseOccupancy& occupied, const Camera& camera, int rays_across)
@@ -258,6 +296,34 @@ PhotoSchedule schedule_photos(const TimedFlight& flight, const SparseOccupancy& 
   for (const Photo& p : out.photos) (p.viewpoint >= 0 ? out.at_viewpoints : out.between) += 1;
   out.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
+}
+
+void space_photos_evenly(PhotoSchedule& schedule, const TimedFlight& flight, const SparseOccupancy& occupied,
+                         const CaptureStageConfig& config) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Photo>& photos = schedule.photos;
+  if (photos.size() < 3 || flight.samples.empty()) return;
+  for (std::size_t a = 0; a + 1 < photos.size();) {
+    std::size_t b = a + 1;
+    bool keep = false;
+    for (; !fixed_instant(photos, b); ++b) keep = keep || photos[b].for_views;
+    if (keep) {
+      a = b;
+      continue;
+    }
+    const double t0 = photos[a].t_s, step = (photos[b].t_s - t0) / static_cast<double>(b - a);
+    for (std::size_t k = a + 1; k < b; ++k) {
+      const double t = t0 + static_cast<double>(k - a) * step;
+      photos[k] = {t, pose_at(flight.samples, t), -1};
+    }
+    a = b;
+  }
+  if (!config.capture.interval_s) {
+    const Camera camera(config.camera);
+    overlap_figures(schedule, FootprintSampler(occupied, camera, config.capture.advanced.footprint_rays),
+                    config.capture.front_overlap);
+  }
+  schedule.time_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace fcplan

@@ -204,7 +204,7 @@ MissionCheck check_mission(const Mission& m, const MissionLimits& lim, const std
   c.waypoints = static_cast<int>(m.waypoints.size());
   if (!m.waypoints.empty()) c.min_height_m = c.max_height_m = m.waypoints.front().height_m;
   for (const auto& w : m.waypoints) {
-    if (w.photo >= 0) ++c.photos;
+    if (w.photo >= 0) c.photos += 1 + w.run_count;
     c.min_height_m = std::min(c.min_height_m, w.height_m);
     c.max_height_m = std::max(c.max_height_m, w.height_m);
   }

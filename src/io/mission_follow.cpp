@@ -61,7 +61,8 @@ std::vector<mission::Photo> follow_photos(const PlanFolder& plan, std::string& s
 
 Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& path,
                              const std::vector<mission::Photo>& photos, const std::string& photos_from,
-                             const Georeference& georef, const MissionOptions& o) {
+                             const Georeference& georef, const MissionOptions& o,
+                             const mission::PhotoTriggers* triggers) {
   const auto& w = path.waypoints;
   if (w.size() < 2) throw InputError("the trajectory has fewer than two waypoints to fly; check the plan folder");
   Mission m = detail::start_mission(FlightMode::trajectory, w.front().position, w.back().position, georef, o);
@@ -92,8 +93,14 @@ Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& 
     mw.corner_radius_m = f.corner_radius_m;
     mw.ball_radius_m = f.ball_radius_m;
     mw.photo = f.photo;
-    if (f.photo >= 0) {
-      mw.viewpoint = photos[static_cast<std::size_t>(f.photo)].viewpoint;
+    if (f.photo >= 0 && triggers) {
+      const auto a = static_cast<std::size_t>(f.photo);
+      mw.photo = triggers->anchors.at(a);
+      mw.run_count = triggers->runs.at(a).count;
+      mw.run_interval_s = triggers->runs.at(a).interval_s;
+    }
+    if (mw.photo >= 0) {
+      mw.viewpoint = photos[static_cast<std::size_t>(mw.photo)].viewpoint;
       if (mw.viewpoint >= 0 && mw.viewpoint < static_cast<int>(photographed.size())) photographed[mw.viewpoint] = true;
     }
     m.waypoints.push_back(mw);

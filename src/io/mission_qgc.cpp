@@ -14,8 +14,12 @@
 //    p7 MAV_MOUNT_MODE (2 = MAVLINK_TARGETING).
 //  - MAV_CMD_CONDITION_YAW 115 (ArduPilot): p1 angle deg from north, p2 rate deg/s, p3 direction
 //    (-1 counter-clockwise, 1 clockwise, 0 the shorter way), p4 0 = absolute.
-//  - MAV_CMD_IMAGE_START_CAPTURE 2000: p1 camera id (0 = all), p2 interval s, p3 total images (1),
-//    p4 capture sequence number from 1 (single capture only; stops double captures on resend).
+//  - MAV_CMD_IMAGE_START_CAPTURE 2000: p1 camera id (0 = all), p2 interval s ("desired elapsed
+//    time between two consecutive pictures"), p3 total images (1 for a single photo), p4 capture
+//    sequence number from 1 (single capture only; stops double captures on resend). A run follows
+//    the waypoint's single photo: ArduPilot's AP_Camera takes a run's photo once the interval has
+//    passed since the last photo (AP_Camera_Backend::update), so the first comes one interval
+//    after the waypoint's.
 //  - MAV_CMD_NAV_LAND 21: p4 yaw, p5-7 lat, lon, alt.
 //
 // When the do-commands run: PX4 executes the items between two waypoints once the first waypoint
@@ -69,6 +73,11 @@ Item waypoint(const MissionWaypoint& w, double hold_s, double radius_m) {
 }
 Item speed(double mps) { return {mav::DO_CHANGE_SPEED, mav::FRAME_MISSION, {1, mps, -1, 0, 0, 0, 0}}; }
 Item capture(int number) { return {mav::IMAGE_START_CAPTURE, mav::FRAME_MISSION, {0, 0, 1, double(number), 0, 0, 0}}; }
+// A run of `count` photos, one every `interval_s` after the one just taken (the sequence number
+// is 0: "only valid for single-capture").
+Item capture_run(int count, double interval_s) {
+  return {mav::IMAGE_START_CAPTURE, mav::FRAME_MISSION, {0, interval_s, double(count), 0, 0, 0, 0}};
+}
 Item gimbal_px4(double pitch_deg, double rate_dps) {
   return {mav::DO_GIMBAL_MANAGER_PITCHYAW, mav::FRAME_MISSION, {pitch_deg, 0.0, rate_dps, kNaN, 8, 0, 0}};
 }
@@ -203,6 +212,7 @@ class FollowItems {
   Items arrival(int k) const {
     Items out;
     if (at(k).photo >= 0) out.push_back(capture(at(k).photo + 1));
+    if (at(k).run_count > 0) out.push_back(capture_run(at(k).run_count, at(k).run_interval_s));
     append(out, turn_towards_next(k, false));
     return out;
   }

@@ -100,6 +100,22 @@ void photo_on_the_fly(XmlWriter& x, const MissionWaypoint& w, int index, int gro
   x.close();
 }
 
+// Follow mode: a run of photos, one every `interval_s` from waypoint `index` to `end` (the next
+// photo waypoint), the camera's own (multipleTiming: "interval time in s").
+void photo_run(XmlWriter& x, const MissionWaypoint& w, int index, int end, int group_id, const WpmlOptions& o) {
+  x.open("wpml:actionGroup");
+  x.leaf("wpml:actionGroupId", group_id);
+  x.leaf("wpml:actionGroupStartIndex", index);
+  x.leaf("wpml:actionGroupEndIndex", end);
+  x.leaf("wpml:actionGroupMode", "sequence");
+  x.open("wpml:actionTrigger");
+  x.leaf("wpml:actionTriggerType", "multipleTiming");
+  x.leaf("wpml:actionTriggerParam", num(w.run_interval_s, 6));
+  x.close();
+  take_photo(x, w, 0, o);
+  x.close();
+}
+
 // Follow mode: the gimbal turns evenly to the next waypoint's pitch along the leg from `index`.
 void gimbal_along_leg(XmlWriter& x, double pitch_deg, int index, int group_id, const WpmlOptions& o) {
   open_action_group(x, group_id, index, index + 1, "betweenAdjacentPoints");
@@ -181,6 +197,11 @@ void placemark(XmlWriter& x, const Mission& m, const std::vector<MissionWaypoint
   if (w.photo >= 0) {
     if (follow) photo_on_the_fly(x, w, index, group_id++, o);
     else photo_actions(x, w, index, group_id++, o);
+  }
+  if (follow && w.run_count > 0) {
+    std::size_t end = i + 1;
+    while (end + 1 < wps.size() && wps[end].photo < 0) ++end;
+    photo_run(x, w, index, static_cast<int>(end), group_id++, o);
   }
   if (follow && i + 1 < wps.size() && std::abs(wps[i + 1].gimbal_command_deg - w.gimbal_command_deg) > 0.005)
     gimbal_along_leg(x, wps[i + 1].gimbal_command_deg, index, group_id++, o);

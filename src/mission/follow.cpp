@@ -293,4 +293,40 @@ FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Pho
   return path;
 }
 
+int PhotoTriggers::triggered() const {
+  int n = 0;
+  for (const PhotoRun& r : runs) n += r.count;
+  return n;
+}
+
+PhotoTriggers photo_triggers(const std::vector<Photo>& photos, double tolerance_s) {
+  PhotoTriggers out;
+  const std::size_t n = photos.size();
+  // Photos a + 1 .. j - 1 lie at even instants between photos a and j.
+  const auto even = [&](std::size_t a, std::size_t j) {
+    const double step = (photos[j].t_s - photos[a].t_s) / static_cast<double>(j - a);
+    for (std::size_t k = a + 1; k < j; ++k)
+      if (std::abs(photos[k].t_s - (photos[a].t_s + static_cast<double>(k - a) * step)) > tolerance_s) return false;
+    return true;
+  };
+  std::size_t a = 0;
+  while (a < n) {
+    // The farthest next anchor: no further than the next viewpoint's photo (or the last photo).
+    std::size_t limit = a + 1;
+    while (limit + 1 < n && photos[limit].viewpoint < 0) ++limit;
+    std::size_t j = std::min(a + 1, n);
+    for (std::size_t c = a + 2; c <= limit && c < n; ++c)
+      if (even(a, c)) j = c;
+    // A run of one is its own waypoint photo: a camera asked for one image takes it at once
+    // (ArduPilot's IMAGE_START_CAPTURE with 1 image is a single photo).
+    if (j == a + 2) j = a + 1;
+    out.anchors.push_back(static_cast<int>(a));
+    PhotoRun run;
+    if (j < n && j > a + 1) run = {static_cast<int>(j - a - 1), (photos[j].t_s - photos[a].t_s) / static_cast<double>(j - a)};
+    out.runs.push_back(run);
+    a = j;
+  }
+  return out;
+}
+
 }  // namespace fcplan::mission

@@ -30,6 +30,7 @@ void fly(Plan& plan, const SurfaceCloud& cloud, const PlannerConfig& config, con
   plan.photos = schedule_photos(flight, surface, CaptureStageConfig(config));
   if (config.capture.min_views > 1)  // photos for the points short of the multi-view rule
     add_photos_for_views(*plan.photos, flight, cloud.points, CaptureStageConfig(config), *config.eval.voxel_m);
+  space_photos_evenly(*plan.photos, flight, surface, CaptureStageConfig(config));  // for the mission's camera runs
   done(PipelineStage::kPhotos);
 }
 

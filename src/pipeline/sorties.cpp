@@ -270,7 +270,9 @@ Sortie fly(const Piece& piece, const SplitModel& model, const Plan& plan, const 
   TrajectoryStageConfig tc(config);
   tc.scene.start_m = homes[piece.drone];
   s.trajectory = optimise_trajectory(s.planning.path, plan.viewpoints.map.inflated, cloud, tc);
-  s.photos = schedule_photos(timed_flight(s.trajectory, s.planning.path), surface, CaptureStageConfig(config));
+  const TimedFlight flight = timed_flight(s.trajectory, s.planning.path);
+  s.photos = schedule_photos(flight, surface, CaptureStageConfig(config));
+  space_photos_evenly(*s.photos, flight, surface, CaptureStageConfig(config));
   return s;
 }
 

@@ -66,5 +66,39 @@ TEST(PhotoSchedule, AnIntervalTakesAPhotoEveryIntervalBesidesTheViewpoints) {
     }
 }
 
+// Spaced evenly for the mission's camera runs: as many photos as the overlap rule placed, at even
+// instants between the viewpoints' photos, on the flight (its pose there), a photo added for views
+// kept where it is with the photos around it; on the wall flown at constant speed even instants
+// are even steps, so the overlap still holds.
+TEST(PhotoSchedule, SpacedEvenlyBetweenViewpointsKeepsTheCountAndTheOverlap) {
+  const Wall wall;
+  const SparseOccupancy occupied = SparseOccupancy::of_points(wall.points, 0.2);
+  const CaptureStageConfig config = capture_config(0.7);
+  PhotoSchedule s = schedule_photos(wall.flight, occupied, config);
+  const std::size_t n = s.photos.size();
+  ASSERT_GE(n, 4u);
+  space_photos_evenly(s, wall.flight, occupied, config);
+  ASSERT_EQ(s.photos.size(), n);
+  const double step = 40.0 / static_cast<double>(n - 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    EXPECT_NEAR(s.photos[k].t_s, step * static_cast<double>(k), 1e-9) << k;
+    EXPECT_LT((s.photos[k].pose.position - Vec3(-kWallDistance, -20.0 + s.photos[k].t_s, 5.0)).norm(), 1e-9);
+    if (k > 0) {
+      EXPECT_GE(s.photos[k].t_s - s.photos[k - 1].t_s, config.capture.advanced.min_photo_interval_s);
+    }
+  }
+  EXPECT_EQ(s.short_overlaps, 0);
+  EXPECT_GE(s.min_overlap, 0.7);
+
+  // A photo added for views between the viewpoints: it and the stretch it lies in keep their instants.
+  PhotoSchedule v = schedule_photos(wall.flight, occupied, config);
+  const std::vector<Photo> before = v.photos;
+  v.photos.insert(v.photos.begin() + 2, Photo{0.5 * (v.photos[1].t_s + v.photos[2].t_s), wall.flight.samples[5].pose, -1, true});
+  space_photos_evenly(v, wall.flight, occupied, config);
+  ASSERT_EQ(v.photos.size(), before.size() + 1);
+  EXPECT_TRUE(v.photos[2].for_views);
+  for (std::size_t k = 0; k < before.size(); ++k) EXPECT_EQ(v.photos[k < 2 ? k : k + 1].t_s, before[k].t_s) << k;
+}
+
 }  // namespace
 }  // namespace fcplan

@@ -186,7 +186,32 @@ TEST(MissionFollowCli, SetpointsAreThePiecesAt20Hz) {
   }
 }
 
-// With photos.csv (the photo schedule), a photo is taken at each of its rows, one for one.
+// The photos a QGC plan takes, read back: a single capture at the waypoint before it, and after
+// it a camera run (IMAGE_START_CAPTURE with a count) of photos one interval apart.
+struct ReadBackPhoto {
+  Vec3 waypoint;           // where the photo (or the run's first photo before it) is taken
+  int in_run = 0;          // 0: at the waypoint; i: the i-th photo of the run after it
+  double interval_s = 0.0;
+};
+std::vector<ReadBackPhoto> qgc_photos(const json& plan) {
+  std::vector<ReadBackPhoto> out;
+  Vec3 at = Vec3::Zero();
+  const double home_h = plan["mission"]["plannedHomePosition"][2].get<double>();
+  for (const auto& it : plan["mission"]["items"]) {
+    if (it["command"] == io::mav::NAV_WAYPOINT) at = kGeo.to_local({param(it, 4), param(it, 5), home_h + param(it, 6)});
+    if (it["command"] != io::mav::IMAGE_START_CAPTURE) continue;
+    if (param(it, 2) == 1) {
+      out.push_back({at, 0, 0.0});
+      continue;
+    }
+    EXPECT_EQ(param(it, 3), 0);  // no sequence number for a run
+    for (int i = 1; i <= static_cast<int>(param(it, 2)); ++i) out.push_back({at, i, param(it, 1)});
+  }
+  return out;
+}
+
+// With photos.csv (the photo schedule), a photo is taken at each of its rows, one for one: at its
+// waypoint, or, for rows at even instants between two of them, by a camera run.
 TEST(MissionFollowCli, PhotosCsvGivesThePhotos) {
   const auto dir = test::temp_dir("cli-photos");
   const Trajectory t = test::write_follow_plan(dir, test::ring_plan());
@@ -195,22 +220,37 @@ TEST(MissionFollowCli, PhotosCsvGivesThePhotos) {
     const auto s = t.sample(time);
     rows.push_back({time, Pose{s.position, s.pitch_rad, s.yaw_rad}, -1});
   }
+  ASSERT_GE(rows.size(), 5u);
+  // Row 3 off the even instants: it and its neighbours take their photos at waypoints.
+  rows[3].t_s += 0.5;
+  const auto moved = t.sample(rows[3].t_s);
+  rows[3].pose = Pose{moved.position, moved.pitch_rad, moved.yaw_rad};
   io::write_photos_csv((dir / "photos.csv").string(), rows);
-  ASSERT_EQ(run_export(dir.string() + kOrigin + " --format qgc", dir).code, 0);
+  ASSERT_EQ(run_export(dir.string() + kOrigin + " --format qgc,wpml", dir).code, 0);
   const json check = read_json(dir / "mission_check.json");
   EXPECT_EQ(check["photos_from"], "photos.csv");
   EXPECT_EQ(check["photos"], rows.size());
+  for (const auto& e : check["exports"]) EXPECT_EQ(e["photos"], rows.size()) << e["format"];
   const json plan = read_json(dir / "mission.plan");
-  EXPECT_EQ(count(plan, io::mav::IMAGE_START_CAPTURE), static_cast<int>(rows.size()));
-  // Each capture follows the waypoint at its row's position.
-  const auto& items = plan["mission"]["items"];
-  std::size_t k = 0;
-  for (std::size_t i = 1; i < items.size(); ++i) {
-    if (items[i]["command"] != io::mav::IMAGE_START_CAPTURE) continue;
-    const auto& wp = items[i - 1];
-    const Vec3 p = kGeo.to_local({param(wp, 4), param(wp, 5), plan["mission"]["plannedHomePosition"][2].get<double>() + param(wp, 6)});
-    EXPECT_LT((p - rows[k++].pose.position).norm(), 0.01);
+  const auto photos = qgc_photos(plan);
+  ASSERT_EQ(photos.size(), rows.size());
+  int runs = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (photos[k].in_run == 0) {
+      EXPECT_LT((photos[k].waypoint - rows[k].pose.position).norm(), 0.01) << k;
+      continue;
+    }
+    ++runs;
+    // The i-th of the run: i intervals after the row of the waypoint photo that starts it.
+    const std::size_t first = k - static_cast<std::size_t>(photos[k].in_run);
+    EXPECT_EQ(photos[first].in_run, 0);
+    EXPECT_NEAR(rows[k].t_s - rows[first].t_s, photos[k].in_run * photos[k].interval_s, 1e-5) << k;
   }
+  // Rows 0 to 4 and the last at waypoints (row 1 alone between 0 and 2 is no run), the rest in a run.
+  EXPECT_EQ(runs, static_cast<int>(rows.size()) - 6);
+  EXPECT_EQ(photos[1].in_run, 0);
+  EXPECT_EQ(photos[5].in_run, 1);
+  EXPECT_NEAR(photos[5].interval_s, 3.1, 1e-5);
   // A row off the trajectory means photos.csv is of another plan: refused.
   rows[2].pose.position.x() += 3.0;
   io::write_photos_csv((dir / "photos.csv").string(), rows);

@@ -1,9 +1,10 @@
 // Issue 26's targets on the three benchmark scenes with their presets, exported with
 // --origin 47.3977,8.5456,488: the missions read back into the plan frame (GeographicLib) keep
-// every leg at least the drone radius from the evaluation cloud, take a photo at each viewpoint
-// one for one (or, with all photos, at each row of photos.csv), and in follow mode with the
-// viewpoints' photos are estimated at most 1.10 x the trajectory's execution time (takeoff and
-// landing excluded) and at least 25 % shorter than the stop-and-go path's.
+// every leg at least the drone radius from the evaluation cloud, take photos.csv's photos one for
+// one in follow mode (at waypoints, and by the camera's runs between them) and one at each
+// viewpoint in path mode, and in follow mode are estimated at most 1.10 x the trajectory's
+// execution time (takeoff and landing excluded) and at least 25 % shorter than the stop-and-go
+// path's.
 // scripts/bench_export.py makes docs/benchmark.md's table of the same figures.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -42,13 +43,23 @@ json read_json(const fs::path& p) {
 
 double param(const json& item, int i) { return item["params"][i].is_null() ? NAN : item["params"][i].get<double>(); }
 
+// A camera run after a waypoint photo: `count` photos (-1: WPML's multipleTiming, which has no
+// count and runs to the next photo waypoint), one every `interval_s`.
+struct Run {
+  int count = 0;
+  double interval_s = 0.0;
+};
+
 struct Flight {
-  std::vector<Vec3> polyline;  // from the takeoff's top, every waypoint, in the plan frame
-  std::vector<Vec3> photos;    // where each photo is taken
+  std::vector<Vec3> polyline;     // from the takeoff's top, every waypoint, in the plan frame
+  std::vector<Vec3> photos;       // where each waypoint photo is taken
+  std::vector<std::size_t> legs;  // per waypoint photo: its index in the polyline
+  std::vector<Run> runs;          // per waypoint photo: the run it starts
 };
 
 // The QGC plan (or its parts) back in the plan frame; a photo at the waypoint before its capture
-// (PX4) or, for ArduPilot, the one before the navigation item before it.
+// (PX4) or, for ArduPilot, the one before the navigation item before it; a capture with a count is
+// the run of the photo before it.
 Flight read_qgc(const fs::path& dir, bool ardupilot, const io::Georeference& geo) {
   Flight f;
   std::vector<fs::path> files;
@@ -72,9 +83,16 @@ Flight read_qgc(const fs::path& dir, bool ardupilot, const io::Georeference& geo
         if ((f.polyline.back() - navs.back()).norm() > 1e-9) f.polyline.push_back(navs.back());
       } else if (c == io::mav::NAV_LAND) {
         navs.push_back(at());
+      } else if (c == io::mav::IMAGE_START_CAPTURE && param(it, 2) != 1) {
+        EXPECT_FALSE(f.runs.empty());
+        if (!f.runs.empty()) f.runs.back() = {static_cast<int>(param(it, 2)), param(it, 1)};
       } else if (c == io::mav::IMAGE_START_CAPTURE) {
         EXPECT_GE(navs.size(), ardupilot ? 2u : 1u);
         f.photos.push_back(navs[navs.size() - (ardupilot ? 2 : 1)]);
+        std::size_t leg = f.polyline.size() - 1;
+        while (leg > 0 && (f.polyline[leg] - f.photos.back()).norm() > 1e-9) --leg;
+        f.legs.push_back(leg);
+        f.runs.emplace_back();
       }
     }
   }
@@ -94,11 +112,69 @@ Flight read_wpml(const fs::path& kmz, double home_h, const io::Georeference& geo
     c >> lon >> comma >> lat;
     const Vec3 p = geo.to_local({lat, lon, home_h + std::stod(pm->FirstChildElement("wpml:executeHeight")->GetText())});
     f.polyline.push_back(p);
-    for (const auto* g = pm->FirstChildElement("wpml:actionGroup"); g; g = g->NextSiblingElement("wpml:actionGroup"))
-      for (const auto* a = g->FirstChildElement("wpml:action"); a; a = a->NextSiblingElement("wpml:action"))
-        if (std::string(a->FirstChildElement("wpml:actionActuatorFunc")->GetText()) == "takePhoto") f.photos.push_back(p);
+    for (const auto* g = pm->FirstChildElement("wpml:actionGroup"); g; g = g->NextSiblingElement("wpml:actionGroup")) {
+      const auto* trigger = g->FirstChildElement("wpml:actionTrigger");
+      const std::string type = trigger->FirstChildElement("wpml:actionTriggerType")->GetText();
+      for (const auto* a = g->FirstChildElement("wpml:action"); a; a = a->NextSiblingElement("wpml:action")) {
+        if (std::string(a->FirstChildElement("wpml:actionActuatorFunc")->GetText()) != "takePhoto") continue;
+        if (type == "multipleTiming") {
+          EXPECT_FALSE(f.runs.empty());
+          if (!f.runs.empty()) f.runs.back() = {-1, std::stod(trigger->FirstChildElement("wpml:actionTriggerParam")->GetText())};
+          continue;
+        }
+        EXPECT_EQ(type, "reachPoint");
+        f.photos.push_back(p);
+        f.legs.push_back(f.polyline.size() - 1);
+        f.runs.emplace_back();
+      }
+    }
   }
   return f;
+}
+
+// The smallest distance from p to the polyline's legs [from, to].
+double to_legs(const std::vector<Vec3>& polyline, std::size_t from, std::size_t to, const Vec3& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = from; k < to && k + 1 < polyline.size(); ++k) {
+    const Vec3 a = polyline[k], d = polyline[k + 1] - a;
+    const double u = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + u * d - p).norm());
+  }
+  return best;
+}
+
+// The flight's photos against photos.csv one for one: each waypoint photo at its row (1 cm); each
+// photo of a run at its row's instant (the run's interval after the one before, 10 us: photos.csv's
+// six decimals) and within the follow tolerance of the legs it is taken on. Returns the photos.
+std::size_t expect_photos_match(const Flight& f, const std::vector<io::PhotoRow>& rows, const std::string& what) {
+  constexpr double kTolerance = 0.2 + 0.01;  // --follow-tolerance, and the read-back's centimetre
+  std::size_t k = 0, photos = 0;
+  for (std::size_t p = 0; p < f.photos.size(); ++p) {
+    if (k >= rows.size()) {
+      ADD_FAILURE() << what << ": more photos than photos.csv has rows";
+      return photos;
+    }
+    EXPECT_LT((f.photos[p] - rows[k].pose.position).norm(), 0.01) << what << " photo row " << k;
+    ++photos;
+    const Run& run = f.runs[p];
+    int count = run.count;
+    if (count < 0) {  // to the next waypoint photo's row
+      count = 0;
+      while (p + 1 < f.photos.size() && k + count + 1 < rows.size() &&
+             (rows[k + count + 1].pose.position - f.photos[p + 1]).norm() > 0.01)
+        ++count;
+    }
+    const std::size_t end = p + 1 < f.legs.size() ? f.legs[p + 1] : f.polyline.size() - 1;
+    for (int i = 1; i <= count && k + i < rows.size(); ++i) {
+      const io::PhotoRow& r = rows[k + static_cast<std::size_t>(i)];
+      EXPECT_NEAR(r.t_s - rows[k].t_s, i * run.interval_s, 1e-5) << what << " row " << k + i;
+      EXPECT_LE(to_legs(f.polyline, f.legs[p], end, r.pose.position), kTolerance) << what << " row " << k + i;
+      ++photos;
+    }
+    k += 1 + static_cast<std::size_t>(count);
+  }
+  EXPECT_EQ(k, rows.size()) << what;
+  return photos;
 }
 
 void expect_targets(const std::string& scene, const std::string& cloud_file, const std::string& preset) {
@@ -109,9 +185,9 @@ void expect_targets(const std::string& scene, const std::string& cloud_file, con
                 plan.string() + " --no-view"), 0);
   const std::string origin = " --origin 47.3977,8.5456,488 --no-setpoints --cloud " + cloud;
   for (const char* sub : {"ardupilot", "path", "path-wpml"}) fs::create_directories(dir / sub);
-  // Issue 26's time target is for the photos at the viewpoints; the ArduPilot export flies the
-  // whole photo schedule (photos.csv), whose extra photo waypoints the vehicle model slows down at.
-  ASSERT_EQ(cli("export " + plan.string() + origin + " --format qgc,wpml --photos viewpoints"), 0);
+  // Follow mode takes photos.csv's photos (the schedule between viewpoints too): at waypoints, and
+  // the runs between them by the camera.
+  ASSERT_EQ(cli("export " + plan.string() + origin + " --format qgc,wpml"), 0);
   ASSERT_EQ(cli("export " + plan.string() + origin + " --format qgc --autopilot ardupilot --out " +
                 (dir / "ardupilot" / "mission.plan").string()), 0);
   ASSERT_EQ(cli("export " + plan.string() + origin + " --format qgc --follow path --out " + (dir / "path" / "mission.plan").string()), 0);
@@ -127,11 +203,8 @@ void expect_targets(const std::string& scene, const std::string& cloud_file, con
   for (const auto& w : io::read_path_csv((plan / "path.csv").string()))
     if (w.viewpoint >= 0) viewpoints.push_back(vrows[static_cast<std::size_t>(w.viewpoint)].pose.position);
 
-  // Follow mode with all photos takes photos.csv's (the schedule between viewpoints too); with
-  // --photos viewpoints and stop and go, one at each viewpoint.
-  std::vector<Vec3> photo_rows;
-  for (const auto& r : io::read_photos_csv((plan / "photos.csv").string())) photo_rows.push_back(r.pose.position);
-  ASSERT_GT(photo_rows.size(), viewpoints.size());
+  const auto rows = io::read_photos_csv((plan / "photos.csv").string());
+  ASSERT_GT(rows.size(), viewpoints.size());
   const json follow = read_json(plan / "mission_check.json");
   const double home_h = follow["home"]["height_m"].get<double>();
   const std::vector<std::pair<std::string, Flight>> flights = {
@@ -145,12 +218,16 @@ void expect_targets(const std::string& scene, const std::string& cloud_file, con
     ASSERT_TRUE(c.min_m.has_value()) << scene << " " << name;
     EXPECT_GE(*c.min_m, kDroneRadius) << scene << " " << name << ": a leg comes within the drone radius";
     EXPECT_EQ(c.unsafe, 0) << scene << " " << name;
-    const std::vector<Vec3>& expected = name == "follow ardupilot" ? photo_rows : viewpoints;
-    ASSERT_EQ(f.photos.size(), expected.size()) << scene << " " << name;
-    for (std::size_t k = 0; k < expected.size(); ++k)
-      EXPECT_LT((f.photos[k] - expected[k]).norm(), 0.01) << scene << " " << name << " photo " << k;
-    std::printf("MissionPresets: %s %s: %zu waypoints, legs >= %.2f m from the evaluation cloud, %zu photos\n",
-                scene.c_str(), name.c_str(), f.polyline.size(), *c.min_m, f.photos.size());
+    std::size_t photos = f.photos.size();
+    if (name.rfind("follow", 0) == 0) {
+      photos = expect_photos_match(f, rows, scene + " " + name);
+    } else {
+      ASSERT_EQ(f.photos.size(), viewpoints.size()) << scene << " " << name;
+      for (std::size_t k = 0; k < viewpoints.size(); ++k)
+        EXPECT_LT((f.photos[k] - viewpoints[k]).norm(), 0.01) << scene << " " << name << " photo " << k;
+    }
+    std::printf("MissionPresets: %s %s: %zu waypoints, legs >= %.2f m from the evaluation cloud, %zu photos (%zu at "
+                "waypoints)\n", scene.c_str(), name.c_str(), f.polyline.size(), *c.min_m, photos, f.photos.size());
   }
 
   const double trajectory = follow["trajectory_execution_time_s"].get<double>();
@@ -166,9 +243,7 @@ void expect_targets(const std::string& scene, const std::string& cloud_file, con
        estimate(read_json(dir / "path" / "mission_check.json"), "qgc")},
       {"wpml", estimate(follow, "wpml"), estimate(read_json(dir / "path-wpml" / "mission_check.json"), "wpml")}};
   for (const auto& [name, follow_s, path_s] : modes) {
-    if (name != "ardupilot") {
-      EXPECT_LE(follow_s, 1.10 * trajectory) << scene << " " << name;
-    }
+    EXPECT_LE(follow_s, 1.10 * trajectory) << scene << " " << name;
     EXPECT_LE(follow_s, 0.75 * path_s) << scene << " " << name;
     std::printf("MissionPresets: %s %s: trajectory %.1f s, follow %.1f s (%.3f x), path %.1f s (follow %.0f %% shorter)\n",
                 scene.c_str(), name.c_str(), trajectory, follow_s, follow_s / trajectory, path_s,

@@ -224,5 +224,32 @@ TEST(FollowReduction, BadConfigIsNamed) {
   EXPECT_THROW(mission::follow_trajectory(Trajectory{}, {}, free, FollowConfig{}), InputError);
 }
 
+// Camera runs: photos at even instants between two waypoint photos are taken by the camera (a
+// count and an interval after the first); a viewpoint's photo always has its waypoint; uneven
+// photos and a single photo between two keep theirs.
+TEST(PhotoTriggers, EvenPhotosBetweenWaypointPhotosAreRuns) {
+  const auto photo = [](double t, int viewpoint) { return mission::Photo{t, Pose{}, viewpoint}; };
+  // Viewpoints at 0, 4 and 7; even photos between them; then two uneven ones to the last at 10.
+  const std::vector<mission::Photo> photos = {photo(0, 0),   photo(1, -1), photo(2, -1),  photo(3, -1),
+                                              photo(4, 1),   photo(5.5, -1), photo(7, 2), photo(7.6, -1),
+                                              photo(9.5, -1), photo(10, -1)};
+  const mission::PhotoTriggers t = mission::photo_triggers(photos);
+  EXPECT_EQ(t.anchors, (std::vector<int>{0, 4, 5, 6, 7, 8, 9}));
+  ASSERT_EQ(t.runs.size(), t.anchors.size());
+  EXPECT_EQ(t.runs[0].count, 3);
+  EXPECT_NEAR(t.runs[0].interval_s, 1.0, 1e-12);
+  for (std::size_t k = 1; k < t.runs.size(); ++k) EXPECT_EQ(t.runs[k].count, 0) << k;
+  EXPECT_EQ(t.triggered(), 3);
+  // Every photo is an anchor or in the run of the anchor before it, at its instant.
+  std::size_t k = 0;
+  for (std::size_t a = 0; a < t.anchors.size(); ++a) {
+    ASSERT_EQ(t.anchors[a], static_cast<int>(k));
+    for (int i = 1; i <= t.runs[a].count; ++i)
+      EXPECT_NEAR(photos[k + i].t_s, photos[k].t_s + i * t.runs[a].interval_s, 1e-9);
+    k += 1 + static_cast<std::size_t>(t.runs[a].count);
+  }
+  EXPECT_EQ(k, photos.size());
+}
+
 }  // namespace
 }  // namespace fcplan

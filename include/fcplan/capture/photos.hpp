@@ -25,6 +25,7 @@ struct Photo {
   double t_s = 0.0;
   Pose pose;
   int viewpoint = -1;  // the viewpoint it is taken at, or -1 between viewpoints
+  bool for_views = false;  // added for multi-view coverage (multiview.hpp)
 };
 
 // The flight as the schedule sees it: the poses at the candidate instants for photos between
@@ -65,5 +66,14 @@ class FootprintSampler {
 
 // Throws ConfigError for a bad config.
 PhotoSchedule schedule_photos(const TimedFlight& flight, const SparseOccupancy& occupied, const CaptureStageConfig& config);
+
+// The photos between two that must keep their instants (each viewpoint's, the first, the last and
+// those added for views) moved to even instants, as many as there were: a camera started at the
+// first with one interval and a count then takes them one for one, and a mission triggers them
+// instead of flying to each (mission/follow.hpp, PhotoRun). The poses are the flight's at the new
+// instants; the mean gap is at least the old one's, so no two photos come closer than
+// capture.advanced.min_photo_interval_s. The overlap figures are recomputed. Call it last.
+void space_photos_evenly(PhotoSchedule& schedule, const TimedFlight& flight, const SparseOccupancy& occupied,
+                         const CaptureStageConfig& config);
 
 }  // namespace fcplan

@@ -36,6 +36,24 @@ struct Photo {
 std::vector<double> viewpoint_pass_times(const Trajectory& trajectory, const std::vector<Vec3>& positions,
                                          double tolerance_m = 0.01);
 
+// The photos the camera takes by itself. A photo at a waypoint (an anchor: each viewpoint's, the
+// first and the last, and any that no run reproduces) starts a run: `count` more photos, one every
+// `interval_s` after it (MAVLink IMAGE_START_CAPTURE with an interval and a count; WPML
+// multipleTiming), so that they need no waypoints of their own. A run holds the photos up to the
+// next anchor when their times are evenly spaced from the anchor (within `tolerance_s`), as the
+// photo stage spaces them between viewpoints (capture/photos.hpp), and when there are at least
+// two (a camera asked for one image takes it at once).
+struct PhotoRun {
+  int count = 0;           // photos after the anchor's own, before the next anchor
+  double interval_s = 0.0; // between consecutive photos of the run, the anchor's first
+};
+struct PhotoTriggers {
+  std::vector<int> anchors;    // indices into the photos, increasing
+  std::vector<PhotoRun> runs;  // per anchor: the run it starts
+  int triggered() const;       // photos in the runs
+};
+PhotoTriggers photo_triggers(const std::vector<Photo>& photos, double tolerance_s = 1e-3);
+
 struct FollowConfig {
   double tolerance_m = 0.2;            // the polyline and the trajectory stay this close to each other
   double sample_dt_s = 0.01;           // trajectory samples the reduction works on (2 cm at 2 m/s)

@@ -97,6 +97,8 @@ struct MissionWaypoint {
   double gimbal_pitch_deg = 0.0;   // planned camera pitch (up > 0)
   double gimbal_command_deg = 0.0; // the pitch sent to the gimbal: planned, clamped to its range
   int photo = -1;                  // the photo taken here (index into Mission::photos), or -1
+  int run_count = 0;               // follow mode: photos the camera takes after it by itself (the
+  double run_interval_s = 0.0;     // photos photo + 1 .., one every run_interval_s; mission::PhotoRun)
   int viewpoint = -1;              // row of viewpoints.csv of that photo, -1 when none
   int path_row = -1;               // path mode: row of path.csv (-1 for the hover above home)
   double t_s = 0.0;                // follow mode: when the trajectory passes here
@@ -163,10 +165,13 @@ Mission build_mission(const PlanFolder& plan, const Georeference& georef, const 
 std::vector<mission::Photo> follow_photos(const PlanFolder& plan, std::string& source, bool viewpoints_only = false);
 
 // The mission that flies `path` (mission::follow_trajectory of the plan's trajectory through
-// `photos`). Throws InputError for bad options or a path that does not start at the plan's start.
+// `photos`, or through the anchors of `triggers` when given: the path's photo indices are then
+// anchors', and each anchor's waypoint starts its run). Throws InputError for bad options or a
+// path that does not start at the plan's start.
 Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& path,
                              const std::vector<mission::Photo>& photos, const std::string& photos_from,
-                             const Georeference& georef, const MissionOptions& options);
+                             const Georeference& georef, const MissionOptions& options,
+                             const mission::PhotoTriggers* triggers = nullptr);
 
 // A planned pitch this close beyond the gimbal's range is at its bound (the planner's own pitch
 // saturates there, to rounding), not clamped.
