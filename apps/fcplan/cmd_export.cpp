@@ -319,11 +319,21 @@ io::Mission build(const ExportFlags& f, const io::PlanFolder& plan, const io::Ge
   Trajectory trajectory = *plan.trajectory;
   trajectory.set_pitch_range(std::max(trajectory.pitch_min_rad(), deg2rad(options.gimbal_pitch_min_deg)),
                              std::min(trajectory.pitch_max_rad(), deg2rad(options.gimbal_pitch_max_deg)));
-  // Photos evenly spaced between two waypoint photos are the camera's own (a run), not waypoints.
-  const mission::PhotoTriggers triggers = mission::photo_triggers(photos);
+  // Photos evenly spaced between two waypoint photos are the camera's own (a run), not waypoints;
+  // but a run's photo whose aim the even turn between the waypoints around it misses gets its own.
+  mission::PhotoTriggers triggers = mission::photo_triggers(photos);
   std::vector<mission::Photo> anchors;
-  for (int a : triggers.anchors) anchors.push_back(photos[static_cast<std::size_t>(a)]);
-  const mission::FollowPath path = mission::follow_trajectory(trajectory, anchors, clearance->legs(), config);
+  const auto follow = [&] {
+    anchors.clear();
+    for (int a : triggers.anchors) anchors.push_back(photos[static_cast<std::size_t>(a)]);
+    return mission::follow_trajectory(trajectory, anchors, clearance->legs(), config);
+  };
+  mission::FollowPath path = follow();
+  const std::vector<bool> off = mission::photos_off_the_even_turn(path, photos, triggers, 5.0);
+  if (std::count(off.begin(), off.end(), true) > 0) {
+    triggers = mission::photo_triggers(photos, off);
+    path = follow();
+  }
   spdlog::info("following the trajectory: {} waypoints within {:.2f} m of it (tolerance {} m), legs at least {:.2f} m "
                "from the cloud; {} photos at {}, {} of them at waypoints and {} taken by the camera's interval runs",
                path.waypoints.size(), path.max_deviation_m, f.follow_tolerance_m, path.min_leg_clearance_m,

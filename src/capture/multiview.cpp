@@ -143,4 +143,43 @@ MultiViewPhotos add_photos_for_views(PhotoSchedule& schedule, const TimedFlight&
   return out;
 }
 
+struct ViewsKept::State {
+  Targets targets;
+  eval::CoverageModel model;
+  int k = 1;
+  std::vector<int> count;  // per target: photos that see it
+  State(Targets t, const CaptureStageConfig& config, double voxel_m)
+      : targets(std::move(t)), model(targets.points, config.camera, voxel_m), k(config.capture.min_views),
+        count(targets.points.size(), 0) {}
+  std::vector<std::vector<std::uint32_t>> seen_by(const std::vector<Photo>& photos) const {
+    std::vector<std::vector<std::uint32_t>> out(photos.size());
+    tbb::parallel_for(std::size_t{0}, photos.size(), [&](std::size_t j) { out[j] = model.visible_from(photos[j].pose); });
+    return out;
+  }
+};
+
+ViewsKept::ViewsKept(const PhotoSchedule& schedule, const std::vector<Vec3>& cloud, const CaptureStageConfig& config,
+                     double voxel_m)
+    : state_(std::make_shared<State>(targets_of(cloud, voxel_m), config, voxel_m)) {
+  for (const auto& seen : state_->seen_by(schedule.photos))
+    for (std::uint32_t i : seen) ++state_->count[i];
+}
+
+bool ViewsKept::operator()(const std::vector<Photo>& before, const std::vector<Photo>& after) {
+  State& s = *state_;
+  std::unordered_map<std::uint32_t, int> change;  // per target touched: photos seeing it after - before
+  for (const auto& seen : s.seen_by(before))
+    for (std::uint32_t i : seen) --change[i];
+  for (const auto& seen : s.seen_by(after))
+    for (std::uint32_t i : seen) ++change[i];
+  long long gained = 0;  // weighted targets that reach k, less those that fall below it
+  for (const auto& [i, d] : change) {
+    const bool was = s.count[i] >= s.k, is = s.count[i] + d >= s.k;
+    gained += (static_cast<long long>(is) - static_cast<long long>(was)) * s.targets.weight[i];
+  }
+  if (gained < 0) return false;
+  for (const auto& [i, d] : change) s.count[i] += d;
+  return true;
+}
+
 }  // namespace fcplan

@@ -203,7 +203,7 @@ Pose pose_at(const std::vector<TimedPose>& samples, double t) {
 // Photos the schedule must take at their instants: each viewpoint's, the first and the last, and
 // those added for multi-view coverage (chosen for the points they see).
 bool fixed_instant(const std::vector<Photo>& photos, std::size_t k) {
-  return k == 0 || k + 1 == photos.size() || photos[k].viewpoint >= 0;
+  return k == 0 || k + 1 == photos.size() || photos[k].viewpoint >= 0 || photos[k].for_views;
 }
 
 // The overlap statistics of consecutive photos (PhotoSchedule::min_overlap, short_overlaps).
@@ -299,23 +299,23 @@ PhotoSchedule schedule_photos(const TimedFlight& flight, const SparseOccupancy& 
 }
 
 void space_photos_evenly(PhotoSchedule& schedule, const TimedFlight& flight, const SparseOccupancy& occupied,
-                         const CaptureStageConfig& config) {
+                         const CaptureStageConfig& config, const StretchCheck& keep) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<Photo>& photos = schedule.photos;
   if (photos.size() < 3 || flight.samples.empty()) return;
   for (std::size_t a = 0; a + 1 < photos.size();) {
     std::size_t b = a + 1;
-    bool keep = false;
-    for (; !fixed_instant(photos, b); ++b) keep = keep || photos[b].for_views;
-    if (keep) {
-      a = b;
-      continue;
-    }
+    while (!fixed_instant(photos, b)) ++b;
     const double t0 = photos[a].t_s, step = (photos[b].t_s - t0) / static_cast<double>(b - a);
+    const std::vector<Photo> before(photos.begin() + static_cast<std::ptrdiff_t>(a + 1),
+                                    photos.begin() + static_cast<std::ptrdiff_t>(b));
+    std::vector<Photo> after;
     for (std::size_t k = a + 1; k < b; ++k) {
       const double t = t0 + static_cast<double>(k - a) * step;
-      photos[k] = {t, pose_at(flight.samples, t), -1};
+      after.push_back({t, pose_at(flight.samples, t), -1});
     }
+    if (!after.empty() && (!keep || keep(before, after)))
+      std::copy(after.begin(), after.end(), photos.begin() + static_cast<std::ptrdiff_t>(a + 1));
     a = b;
   }
   if (!config.capture.interval_s) {

@@ -1,6 +1,7 @@
 // Mission limit checks and the flight-time estimate (checks.hpp).
 #include "fcplan/io/mission/checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -240,6 +241,36 @@ MissionCheck check_mission(const Mission& m, const MissionLimits& lim, const std
   return c;
 }
 
+// The camera runs' photos (follow mode): how many, and how far the aim the mission gives them (the
+// even turns between aim points, at the photo's instant) lies from their planned pitch and heading.
+nlohmann::json run_figures(const Mission& m) {
+  std::vector<double> pitch, heading;
+  const auto& w = m.waypoints;
+  std::size_t a = 0;  // the aim point at or before the photo
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    if (w[k].photo < 0 || w[k].run_count <= 0) continue;
+    for (int i = 1; i <= w[k].run_count; ++i) {
+      const mission::Photo& p = m.photos[static_cast<std::size_t>(w[k].photo + i)];
+      while (a + 1 < w.size() && w[a + 1].t_s <= p.t_s) ++a;
+      while (a > 0 && !w[a].aim) --a;
+      std::size_t b = a + 1;
+      while (b < w.size() && !w[b].aim) ++b;
+      if (b >= w.size()) continue;
+      const double u = std::clamp((p.t_s - w[a].t_s) / std::max(w[b].t_s - w[a].t_s, 1e-9), 0.0, 1.0);
+      const double aim_pitch = w[a].gimbal_command_deg + u * (w[b].gimbal_command_deg - w[a].gimbal_command_deg);
+      const double aim_yaw = w[a].yaw_rad + u * (w[b].yaw_rad - w[a].yaw_rad);
+      pitch.push_back(std::abs(rad2deg(p.pose.pitch_rad) - aim_pitch));
+      heading.push_back(std::abs(rad2deg(angle_diff(p.pose.yaw_rad, aim_yaw))));
+    }
+  }
+  const auto stats = [](std::vector<double> v) {
+    if (v.empty()) return nlohmann::json(nullptr);
+    std::sort(v.begin(), v.end());
+    return nlohmann::json{{"median", v[v.size() / 2]}, {"p95", v[(v.size() - 1) * 95 / 100]}, {"max", v.back()}};
+  };
+  return {{"photos", pitch.size()}, {"pitch_error_deg", stats(pitch)}, {"heading_error_deg", stats(heading)}};
+}
+
 std::string check_to_json(const std::vector<MissionCheck>& checks, const Mission& m) {
   nlohmann::json j;
   j["georeference"] = m.georeference;
@@ -257,7 +288,7 @@ std::string check_to_json(const std::vector<MissionCheck>& checks, const Mission
     j["follow"] = {{"tolerance_m", m.follow.tolerance_m}, {"max_deviation_m", m.follow.max_deviation_m},
                    {"min_leg_clearance_m", number(m.follow.min_leg_clearance_m)},
                    {"clearance_checked", m.follow.clearance_checked}, {"samples", m.follow.samples},
-                   {"forced_legs", m.follow.forced_legs}};
+                   {"forced_legs", m.follow.forced_legs}, {"runs", run_figures(m)}};
   for (const auto& c : checks) {
     nlohmann::json f = {{"format", c.format}, {"items", c.items}, {"max_items", c.max_items},
                         {"parts", std::max<std::size_t>(1, c.part_items.size())},

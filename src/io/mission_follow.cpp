@@ -1,5 +1,9 @@
 // The follow mode's mission: the waypoints of mission::follow_trajectory in flight-controller terms.
+#include <algorithm>
+#include <cmath>
 #include <sstream>
+
+#include "fcplan/core/angles.hpp"
 
 #include "fcplan/core/error.hpp"
 #include "fcplan/io/mission/mission.hpp"
@@ -19,6 +23,57 @@ void check_on_trajectory(const PhotoRow& row, std::size_t k, const Trajectory& t
     << row.pose.position.z() << ") is " << off << " m from where the trajectory is at t = " << row.t_s
     << " s; photos.csv and trajectory_pieces.json are not of one plan (re-plan, or export with --follow path)";
   throw InputError(m.str());
+}
+
+// The waypoints the camera is aimed at (the gimbal's pitch, and ArduPilot's heading, turn evenly
+// from one to the next): every photo waypoint, and between two of them the fewest waypoints such
+// that the even turns stay within `tolerance_deg` of the trajectory's pitch and heading at every
+// waypoint and at every photo of a camera run (Douglas-Peucker over time, split at the waypoint
+// nearest the worst instant). A run's photo between two waypoints that are both aim points
+// already keeps what is left.
+void mark_aim_points(Mission& m, double tolerance_deg) {
+  auto& w = m.waypoints;
+  const std::size_t n = w.size();
+  struct Instant {
+    double t_s, pitch_deg, yaw_rad;
+  };
+  std::vector<Instant> instants;  // the run photos, in time order
+  for (const auto& wp : w)
+    for (int i = 1; wp.photo >= 0 && i <= wp.run_count; ++i) {
+      const mission::Photo& p = m.photos[static_cast<std::size_t>(wp.photo + i)];
+      instants.push_back({p.t_s, std::clamp(rad2deg(p.pose.pitch_rad), m.gimbal_pitch_min_deg, m.gimbal_pitch_max_deg),
+                          p.pose.yaw_rad});
+    }
+  const auto split = [&](auto&& self, std::size_t a, std::size_t b) -> void {
+    if (b <= a + 1) return;
+    const double span = std::max(w[b].t_s - w[a].t_s, 1e-9);
+    double worst = 0.0, worst_t = 0.0;
+    const auto test = [&](double t, double pitch_deg, double yaw_rad) {
+      const double u = (t - w[a].t_s) / span;
+      const double pitch = w[a].gimbal_command_deg + u * (w[b].gimbal_command_deg - w[a].gimbal_command_deg);
+      const double yaw = w[a].yaw_rad + u * angle_diff(w[b].yaw_rad, w[a].yaw_rad);
+      const double off = std::max(std::abs(pitch_deg - pitch), std::abs(rad2deg(angle_diff(yaw_rad, yaw))));
+      if (off > worst) worst = off, worst_t = t;
+    };
+    for (std::size_t k = a + 1; k < b; ++k) test(w[k].t_s, w[k].gimbal_command_deg, w[k].yaw_rad);
+    const auto from = std::upper_bound(instants.begin(), instants.end(), w[a].t_s,
+                                       [](double t, const Instant& i) { return t < i.t_s; });
+    for (auto i = from; i != instants.end() && i->t_s < w[b].t_s; ++i) test(i->t_s, i->pitch_deg, i->yaw_rad);
+    if (worst <= tolerance_deg) return;
+    std::size_t at = a + 1;
+    for (std::size_t k = a + 1; k < b; ++k)
+      if (std::abs(w[k].t_s - worst_t) < std::abs(w[at].t_s - worst_t)) at = k;
+    w[at].aim = true;
+    self(self, a, at);
+    self(self, at, b);
+  };
+  std::size_t last = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (w[k].photo < 0 && k + 1 < n) continue;
+    w[k].aim = w[k].photo >= 0;
+    split(split, last, k);
+    last = k;
+  }
 }
 
 }  // namespace
@@ -111,6 +166,7 @@ Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& 
     m.waypoints.push_back(hover);
   }
   m.speed_mps = w[first == 0 ? 0 : first - 1].speed_mps;  // the leg from the takeoff's top
+  mark_aim_points(m, kAimToleranceDeg);
   if (photos_from == "viewpoints")
     for (std::size_t v = 0; v < photographed.size(); ++v)
       if (!photographed[v]) m.viewpoints_not_on_path.push_back(static_cast<int>(v));

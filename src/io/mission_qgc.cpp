@@ -125,23 +125,16 @@ Units path_units(const Mission& m, const QgcOptions& o) {
 
 // ---- follow mode: fly through, turn the camera on the way -----------------------------------
 
-// From waypoint k (or the takeoff's top, k = -1) towards the next photo: its index, or -1.
-int next_photo(const Mission& m, int k) {
-  for (int j = k + 1; j < static_cast<int>(m.waypoints.size()); ++j)
-    if (m.waypoints[j].photo >= 0) return j;
-  return -1;
-}
-
 class FollowItems {
  public:
-  // The gimbal is commanded only towards a photo whose pitch differs from the one in force by
+  // The gimbal is commanded only towards an aim point whose pitch differs from the one in force by
   // kGimbalStepDeg or more: each command is an item, and at 8 m a degree moves the image centre by
   // 14 cm.
   FollowItems(const Mission& m, const QgcOptions& o) : m_(m), o_(o), pitch_(m.waypoints.size(), kNaN),
                                                        turn_(m.waypoints.size(), false) {
     double in_force = kNaN;
     for (std::size_t j = 0; j < m.waypoints.size(); ++j) {
-      if (m.waypoints[j].photo < 0) continue;
+      if (!m.waypoints[j].aim) continue;
       const double want = m.waypoints[j].gimbal_command_deg;
       turn_[j] = std::isnan(in_force) || std::abs(want - in_force) >= kGimbalStepDeg;
       if (turn_[j]) in_force = want;
@@ -172,21 +165,28 @@ class FollowItems {
  private:
   static constexpr double kGimbalStepDeg = 1.0;
   const MissionWaypoint& at(int k) const { return m_.waypoints[static_cast<std::size_t>(k)]; }
+  bool aimed(int k) const { return k >= 0 && at(k).aim; }
+  // From waypoint k (or the takeoff's top, k = -1) towards the next aim point: its index, or -1.
+  int next_aim(int k) const {
+    for (int j = k + 1; j < static_cast<int>(m_.waypoints.size()); ++j)
+      if (at(j).aim) return j;
+    return -1;
+  }
   // The pitch the gimbal has at photo waypoint j, and whether it is turned for it.
   double pitch_at(int j) const { return pitch_[static_cast<std::size_t>(j)]; }
   bool turned_for(int j) const { return turn_[static_cast<std::size_t>(j)]; }
   double speed_from(int k) const { return k < 0 ? m_.speed_mps : at(k).speed_mps; }
   double radius(int k) const { return at(k).corner_radius_m > 0.0 ? at(k).corner_radius_m : kStopRadiusM; }
 
-  // The speed of the leg from k, and the gimbal (and heading) towards the next photo from k; all
-  // of it when `all`, else only what changes at k: the speed when it differs from the leg before,
-  // the camera at a photo (the next photo's turn starts there).
+  // The speed of the leg from k, and the gimbal (and heading) towards the next aim point from k;
+  // all of it when `all`, else only what changes at k: the speed when it differs from the leg
+  // before, the camera at an aim point (the next one's turn starts there).
   Items turn_towards_next(int k, bool all) const {
     Items out;
     const int n = static_cast<int>(m_.waypoints.size());
     if (k + 1 < n && (all || std::abs(speed_from(k) - speed_from(k - 1)) > 1e-9)) out.push_back(speed(speed_from(k)));
-    const int next = next_photo(m_, k);
-    if (next < 0 || !(all || at(k).photo >= 0)) return out;
+    const int next = next_aim(k);
+    if (next < 0 || !(all || aimed(k))) return out;
     const MissionWaypoint& p = at(next);
     const double t_from = k < 0 ? 0.0 : at(k).t_s;
     const double span = std::max(p.t_s - t_from, 1e-3);
@@ -198,7 +198,7 @@ class FollowItems {
     }
     if (turn) out.push_back(mount(pitch_at(next)));
     // The heading turns by the planned yaw change (clockwise is a yaw decrease), at the rate that
-    // ends it at the photo; from the takeoff, the shorter way at the rate limit.
+    // ends it at the aim point; from the takeoff, the shorter way at the rate limit.
     if (k < 0) {
       out.push_back(yaw_to(p.heading_deg, o_.yaw_rate_dps, 0));
     } else {
@@ -234,8 +234,8 @@ class FollowItems {
 
   const Mission& m_;
   const QgcOptions& o_;
-  std::vector<double> pitch_;  // per waypoint: at a photo, the gimbal's pitch there
-  std::vector<bool> turn_;     // per waypoint: at a photo, whether the gimbal is turned for it
+  std::vector<double> pitch_;  // per waypoint: at an aim point, the gimbal's pitch there
+  std::vector<bool> turn_;     // per waypoint: at an aim point, whether the gimbal is turned for it
 };
 
 json to_json(const Items& items) {

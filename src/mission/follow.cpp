@@ -299,7 +299,7 @@ int PhotoTriggers::triggered() const {
   return n;
 }
 
-PhotoTriggers photo_triggers(const std::vector<Photo>& photos, double tolerance_s) {
+PhotoTriggers photo_triggers(const std::vector<Photo>& photos, const std::vector<bool>& own_waypoint, double tolerance_s) {
   PhotoTriggers out;
   const std::size_t n = photos.size();
   // Photos a + 1 .. j - 1 lie at even instants between photos a and j.
@@ -313,7 +313,8 @@ PhotoTriggers photo_triggers(const std::vector<Photo>& photos, double tolerance_
   while (a < n) {
     // The farthest next anchor: no further than the next viewpoint's photo (or the last photo).
     std::size_t limit = a + 1;
-    while (limit + 1 < n && photos[limit].viewpoint < 0) ++limit;
+    const auto anchor = [&](std::size_t k) { return photos[k].viewpoint >= 0 || (k < own_waypoint.size() && own_waypoint[k]); };
+    while (limit + 1 < n && !anchor(limit)) ++limit;
     std::size_t j = std::min(a + 1, n);
     for (std::size_t c = a + 2; c <= limit && c < n; ++c)
       if (even(a, c)) j = c;
@@ -326,6 +327,27 @@ PhotoTriggers photo_triggers(const std::vector<Photo>& photos, double tolerance_
     out.runs.push_back(run);
     a = j;
   }
+  return out;
+}
+
+std::vector<bool> photos_off_the_even_turn(const FollowPath& path, const std::vector<Photo>& photos,
+                                           const PhotoTriggers& triggers, double tolerance_deg) {
+  std::vector<bool> out(photos.size(), false);
+  const auto& w = path.waypoints;
+  if (w.size() < 2) return out;
+  std::size_t a = 0;
+  for (std::size_t r = 0; r < triggers.anchors.size(); ++r)
+    for (int i = 1; i <= triggers.runs[r].count; ++i) {
+      const auto k = static_cast<std::size_t>(triggers.anchors[r] + i);
+      const Photo& p = photos[k];
+      while (a + 2 < w.size() && w[a + 1].t_s <= p.t_s) ++a;
+      const FollowWaypoint &from = w[a], &to = w[a + 1];
+      const double u = std::clamp((p.t_s - from.t_s) / std::max(to.t_s - from.t_s, 1e-9), 0.0, 1.0);
+      const double pitch = from.pitch_rad + u * (to.pitch_rad - from.pitch_rad);
+      const double yaw = from.yaw_rad + u * (to.yaw_rad - from.yaw_rad);
+      const double off = std::max(std::abs(p.pose.pitch_rad - pitch), std::abs(angle_diff(p.pose.yaw_rad, yaw)));
+      out[k] = off > deg2rad(tolerance_deg);
+    }
   return out;
 }
 

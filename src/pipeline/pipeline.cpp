@@ -28,9 +28,15 @@ void fly(Plan& plan, const SurfaceCloud& cloud, const PlannerConfig& config, con
   const SparseOccupancy surface = SparseOccupancy::of_points(cloud.points, *config.scene.map_resolution_m);
   const TimedFlight flight = timed_flight(*plan.trajectory, plan.planning.path);
   plan.photos = schedule_photos(flight, surface, CaptureStageConfig(config));
-  if (config.capture.min_views > 1)  // photos for the points short of the multi-view rule
+  // For the mission's camera runs, photos spaced evenly between viewpoints; with photos for the
+  // points short of the multi-view rule, only where that keeps the points seen by min_views photos.
+  if (config.capture.min_views > 1) {
     add_photos_for_views(*plan.photos, flight, cloud.points, CaptureStageConfig(config), *config.eval.voxel_m);
-  space_photos_evenly(*plan.photos, flight, surface, CaptureStageConfig(config));  // for the mission's camera runs
+    space_photos_evenly(*plan.photos, flight, surface, CaptureStageConfig(config),
+                        ViewsKept(*plan.photos, cloud.points, CaptureStageConfig(config), *config.eval.voxel_m));
+  } else {
+    space_photos_evenly(*plan.photos, flight, surface, CaptureStageConfig(config));
+  }
   done(PipelineStage::kPhotos);
 }
 

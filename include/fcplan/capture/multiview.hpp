@@ -9,6 +9,7 @@
 // "Sees" is the coverage metric's (eval/coverage_model.hpp): frustum, range, occlusion.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "fcplan/capture/photos.hpp"
@@ -28,5 +29,19 @@ struct MultiViewPhotos {
 // returns what they did. `voxel_m`: the coverage metric's occlusion grid (eval.voxel_m).
 MultiViewPhotos add_photos_for_views(PhotoSchedule& schedule, const TimedFlight& flight, const std::vector<Vec3>& cloud,
                                      const CaptureStageConfig& config, double voxel_m);
+
+// A check for space_photos_evenly (StretchCheck) that keeps the multi-view coverage the photos
+// have: a stretch is moved only when the targets (as add_photos_for_views takes them) seen by at
+// least capture.min_views photos, weighted by their points, do not fall. It keeps each target's
+// count of photos seeing it, updated with each stretch it lets move.
+class ViewsKept {
+ public:
+  ViewsKept(const PhotoSchedule& schedule, const std::vector<Vec3>& cloud, const CaptureStageConfig& config, double voxel_m);
+  bool operator()(const std::vector<Photo>& before, const std::vector<Photo>& after);
+
+ private:
+  struct State;
+  std::shared_ptr<State> state_;  // shared: a StretchCheck is a copyable std::function
+};
 
 }  // namespace fcplan

@@ -1,7 +1,9 @@
 // The photo schedule: when the camera fires along the flight (photos.csv). A photo at every
 // viewpoint, as the drone passes it; between viewpoints, photos spaced so that the footprints of
 // consecutive photos on the surface overlap by at least capture.front_overlap (or one every
-// capture.interval_s), never two closer than capture.advanced.min_photo_interval_s.
+// capture.interval_s), never two closer than capture.advanced.min_photo_interval_s; then
+// (space_photos_evenly) the photos between two viewpoints' moved to even instants, as many, so
+// that a camera's interval run takes them (docs/cameras.md).
 //
 // A photo's footprint is sampled by rays through a grid over its image, cast into the cloud's
 // occupied voxels (at the map's resolution) up to the camera's range: where they first meet the surface. The overlap of
@@ -10,6 +12,7 @@
 // Values in, a schedule out; no I/O. Parallel over the candidate instants (oneTBB), deterministic.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "fcplan/core/camera.hpp"
@@ -72,8 +75,11 @@ PhotoSchedule schedule_photos(const TimedFlight& flight, const SparseOccupancy& 
 // first with one interval and a count then takes them one for one, and a mission triggers them
 // instead of flying to each (mission/follow.hpp, PhotoRun). The poses are the flight's at the new
 // instants; the mean gap is at least the old one's, so no two photos come closer than
-// capture.advanced.min_photo_interval_s. The overlap figures are recomputed. Call it last.
+// capture.advanced.min_photo_interval_s. Photos added for views keep their instants too (they
+// bound stretches); with `keep`, so does each stretch it refuses (asked in flight order with the stretch's
+// photos before and after; it is not asked again). The overlap figures are recomputed. Call it last.
+using StretchCheck = std::function<bool(const std::vector<Photo>& before, const std::vector<Photo>& after)>;
 void space_photos_evenly(PhotoSchedule& schedule, const TimedFlight& flight, const SparseOccupancy& occupied,
-                         const CaptureStageConfig& config);
+                         const CaptureStageConfig& config, const StretchCheck& keep = {});
 
 }  // namespace fcplan

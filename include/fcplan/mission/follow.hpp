@@ -52,7 +52,9 @@ struct PhotoTriggers {
   std::vector<PhotoRun> runs;  // per anchor: the run it starts
   int triggered() const;       // photos in the runs
 };
-PhotoTriggers photo_triggers(const std::vector<Photo>& photos, double tolerance_s = 1e-3);
+// `own_waypoint` (per photo, or empty) names photos that must be anchors too.
+PhotoTriggers photo_triggers(const std::vector<Photo>& photos, const std::vector<bool>& own_waypoint = {},
+                             double tolerance_s = 1e-3);
 
 struct FollowConfig {
   double tolerance_m = 0.2;            // the polyline and the trajectory stay this close to each other
@@ -100,5 +102,12 @@ struct FollowPath {
 // controller does inside that ball is then as safe as the legs.
 FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Photo>& photos,
                              const LegClearance& clearance, const FollowConfig& config);
+
+// The photos of camera runs whose aim the flight cannot give them: a run's photo is taken between
+// two waypoints, and the camera turns evenly from one's pitch and heading to the next's, so a
+// photo whose own pitch or heading lies more than `tolerance_deg` off that even turn at its
+// instant needs a waypoint (per photo: true for those).
+std::vector<bool> photos_off_the_even_turn(const FollowPath& path, const std::vector<Photo>& photos,
+                                           const PhotoTriggers& triggers, double tolerance_deg);
 
 }  // namespace fcplan::mission

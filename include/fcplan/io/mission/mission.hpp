@@ -97,6 +97,10 @@ struct MissionWaypoint {
   double gimbal_pitch_deg = 0.0;   // planned camera pitch (up > 0)
   double gimbal_command_deg = 0.0; // the pitch sent to the gimbal: planned, clamped to its range
   int photo = -1;                  // the photo taken here (index into Mission::photos), or -1
+  bool aim = false;                // follow mode: the gimbal (and ArduPilot's heading) turns evenly
+                                   // from one aim point to the next: every photo waypoint, and
+                                   // between them the fewest waypoints that keep the even turns
+                                   // within kAimToleranceDeg of each waypoint's pitch and heading
   int run_count = 0;               // follow mode: photos the camera takes after it by itself (the
   double run_interval_s = 0.0;     // photos photo + 1 .., one every run_interval_s; mission::PhotoRun)
   int viewpoint = -1;              // row of viewpoints.csv of that photo, -1 when none
@@ -176,6 +180,9 @@ Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& 
 // A planned pitch this close beyond the gimbal's range is at its bound (the planner's own pitch
 // saturates there, to rounding), not clamped.
 inline constexpr double kGimbalSlackDeg = 0.01;
+// How far the camera's even turns between aim points may stray from the trajectory's pitch and
+// heading at a waypoint (MissionWaypoint::aim): at 8 m a degree moves the image centre by 14 cm.
+inline constexpr double kAimToleranceDeg = 1.0;
 
 // The viewpoints whose photo pitch lies outside [min, max] degrees (by more than kGimbalSlackDeg) (photos of the mission), by
 // viewpoints.csv row (or photo index for photos between viewpoints), for refusing a gimbal that
