@@ -38,6 +38,7 @@ struct ExportFlags {
   std::string dir, origin, utm, offset, home, gimbal_range, autopilot = "px4", out, follow, cloud, photos = "all";
   std::vector<std::string> formats;
   double heading_deg = 90.0, takeoff_height_m = 2.5, hold_s = 1.0, follow_tolerance_m = 0.2, photo_radius_m = 1.0;
+  double aim_tolerance_deg = 10.0;
   std::optional<double> speed_mps;  // not given: the plan's limits.v_max_mps
   bool force = false, no_setpoints = false;
   double acceptance_radius_m = 2.0, max_height_m = 120.0, max_leg_m = 1000.0;
@@ -320,25 +321,21 @@ io::Mission build(const ExportFlags& f, const io::PlanFolder& plan, const io::Ge
   trajectory.set_pitch_range(std::max(trajectory.pitch_min_rad(), deg2rad(options.gimbal_pitch_min_deg)),
                              std::min(trajectory.pitch_max_rad(), deg2rad(options.gimbal_pitch_max_deg)));
   // Photos evenly spaced between two waypoint photos are the camera's own (a run), not waypoints;
-  // but a run's photo whose aim the even turn between the waypoints around it misses gets its own.
+  // a run's photo whose aim the even turn between the waypoints around it misses gets a waypoint
+  // that aims there (and takes no photo).
   mission::PhotoTriggers triggers = mission::photo_triggers(photos);
-  std::vector<mission::Photo> anchors;
+  std::vector<int> photo_of;
   const auto follow = [&] {
-    anchors.clear();
-    for (int a : triggers.anchors) anchors.push_back(photos[static_cast<std::size_t>(a)]);
-    return mission::follow_trajectory(trajectory, anchors, clearance->legs(), config);
+    return mission::follow_trajectory(trajectory, triggers.waypoint_photos(photos, photo_of), clearance->legs(), config);
   };
   mission::FollowPath path = follow();
-  const std::vector<bool> off = mission::photos_off_the_even_turn(path, photos, triggers, 5.0);
-  if (std::count(off.begin(), off.end(), true) > 0) {
-    triggers = mission::photo_triggers(photos, off);
-    path = follow();
-  }
+  triggers.aims = mission::photos_off_the_even_turn(path, photos, triggers, f.aim_tolerance_deg);
+  if (!triggers.aims.empty()) path = follow();
   spdlog::info("following the trajectory: {} waypoints within {:.2f} m of it (tolerance {} m), legs at least {:.2f} m "
                "from the cloud; {} photos at {}, {} of them at waypoints and {} taken by the camera's interval runs",
                path.waypoints.size(), path.max_deviation_m, f.follow_tolerance_m, path.min_leg_clearance_m,
                photos.size(), photos_from == "photos.csv" ? "the rows of photos.csv" : "the viewpoints",
-               anchors.size(), triggers.triggered());
+               triggers.anchors.size(), triggers.triggered());
   if (path.forced_legs > 0)
     spdlog::warn("leg_clearance: {} stretches of a few centimetres fail the leg test where the trajectory itself runs; "
                  "kept as the trajectory flies them", path.forced_legs);
@@ -408,6 +405,7 @@ int run_export(const ExportFlags& f) {
   io::parse_autopilot(f.autopilot);
   if (!f.follow.empty()) io::parse_flight_mode(f.follow);
   if (!(f.follow_tolerance_m > 0.0)) throw InputError("--follow-tolerance must be > 0 m");
+  if (!(f.aim_tolerance_deg > 0.0)) throw InputError("--aim-tolerance must be > 0 deg");
   if (!(f.acceptance_radius_m > 0.0)) throw InputError("--acceptance-radius must be > 0 m");
   if (!(f.photo_radius_m > 0.0)) throw InputError("--photo-radius must be > 0 m");
   if (f.kml_altitude != "relative" && f.kml_altitude != "absolute")
@@ -466,6 +464,10 @@ void register_export(CLI::App& app) {
   cmd->add_option("--follow", f->follow, "trajectory: fly the optimised trajectory without stopping (the default when the plan has "
                   "trajectory_pieces.json); path: stop and go at each viewpoint");
   cmd->add_option("--follow-tolerance", f->follow_tolerance_m, "Follow mode: the waypoints' legs stay this close to the trajectory, m")->capture_default_str();
+  cmd->add_option("--aim-tolerance", f->aim_tolerance_deg,
+                  "Follow mode: a photo of a camera run whose pitch or heading lies further than this off the even "
+                  "turn between the waypoints around it gets a waypoint that aims there, deg")
+      ->capture_default_str();
   cmd->add_option("--photos", f->photos,
                   "Follow mode: all (every photo of photos.csv, the overlap photogrammetry needs) or viewpoints "
                   "(one at each viewpoint: far fewer mission items)")

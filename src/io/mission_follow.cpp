@@ -27,10 +27,10 @@ void check_on_trajectory(const PhotoRow& row, std::size_t k, const Trajectory& t
 
 // The waypoints the camera is aimed at (the gimbal's pitch, and ArduPilot's heading, turn evenly
 // from one to the next): every photo waypoint, and between two of them the fewest waypoints such
-// that the even turns stay within `tolerance_deg` of the trajectory's pitch and heading at every
-// waypoint and at every photo of a camera run (Douglas-Peucker over time, split at the waypoint
-// nearest the worst instant). A run's photo between two waypoints that are both aim points
-// already keeps what is left.
+// that the even turns stay within `tolerance_deg` of the planned pitch and heading of every photo
+// of a camera run (Douglas-Peucker over time, split at the waypoint nearest the worst photo). A
+// run's photo between two waypoints that are both aim points already keeps what is left
+// (mission::photos_off_the_even_turn gives such photos a waypoint of their own).
 void mark_aim_points(Mission& m, double tolerance_deg) {
   auto& w = m.waypoints;
   const std::size_t n = w.size();
@@ -55,7 +55,6 @@ void mark_aim_points(Mission& m, double tolerance_deg) {
       const double off = std::max(std::abs(pitch_deg - pitch), std::abs(rad2deg(angle_diff(yaw_rad, yaw))));
       if (off > worst) worst = off, worst_t = t;
     };
-    for (std::size_t k = a + 1; k < b; ++k) test(w[k].t_s, w[k].gimbal_command_deg, w[k].yaw_rad);
     const auto from = std::upper_bound(instants.begin(), instants.end(), w[a].t_s,
                                        [](double t, const Instant& i) { return t < i.t_s; });
     for (auto i = from; i != instants.end() && i->t_s < w[b].t_s; ++i) test(i->t_s, i->pitch_deg, i->yaw_rad);
@@ -136,10 +135,15 @@ Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& 
   const bool hover_replaces_end = m.ends_at_home && !m.takeoff_to_start && w.back().photo < 0;
   const std::size_t last = hover_replaces_end ? n - 2 : n - 1;
   std::vector<bool> photographed(plan.viewpoints.size(), false);
+  std::vector<int> photo_of, anchor_of(photos.size(), -1);  // the path's photos in `photos`; anchors' slots
+  if (triggers) {
+    triggers->waypoint_photos(photos, photo_of);
+    for (std::size_t a = 0; a < triggers->anchors.size(); ++a) anchor_of.at(static_cast<std::size_t>(triggers->anchors[a])) = static_cast<int>(a);
+  }
   for (std::size_t k = first; k <= last; ++k) {
     const auto& f = w[k];
     WaypointRole role = WaypointRole::pass_through;
-    if (f.photo >= 0) role = WaypointRole::photo;
+    if (f.photo >= 0 && !f.aim_only) role = WaypointRole::photo;
     else if (k == 0) role = WaypointRole::start;
     else if (m.ends_at_home && k + 1 == n) role = WaypointRole::home_hover;
     MissionWaypoint mw = make(role, Pose{f.position, f.pitch_rad, f.yaw_rad});
@@ -149,10 +153,15 @@ Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& 
     mw.ball_radius_m = f.ball_radius_m;
     mw.photo = f.photo;
     if (f.photo >= 0 && triggers) {
-      const auto a = static_cast<std::size_t>(f.photo);
-      mw.photo = triggers->anchors.at(a);
-      mw.run_count = triggers->runs.at(a).count;
-      mw.run_interval_s = triggers->runs.at(a).interval_s;
+      mw.photo = photo_of.at(static_cast<std::size_t>(f.photo));
+      const int a = anchor_of[static_cast<std::size_t>(mw.photo)];
+      if (f.aim_only) {
+        mw.photo = -1;
+        mw.aim = true;
+      } else {
+        mw.run_count = triggers->runs.at(static_cast<std::size_t>(a)).count;
+        mw.run_interval_s = triggers->runs.at(static_cast<std::size_t>(a)).interval_s;
+      }
     }
     if (mw.photo >= 0) {
       mw.viewpoint = photos[static_cast<std::size_t>(mw.photo)].viewpoint;

@@ -209,7 +209,7 @@ constexpr double kLegShare = 0.49;
 // The radius of the ball around waypoint k that keeps the drone radius from the cloud and the
 // floor, at most the configured one.
 double ball_radius(const FollowWaypoint& w, const LegClearance& clearance, const FollowConfig& c) {
-  double r = w.photo >= 0 ? c.photo_corner_radius_m : c.max_corner_radius_m;
+  double r = w.photo >= 0 && !w.aim_only ? c.photo_corner_radius_m : c.max_corner_radius_m;
   r = std::min(r, clearance.point_clearance(w.position) - clearance.drone_radius_m());
   if (w.position.z() >= clearance.floor_z()) r = std::min(r, w.position.z() - clearance.floor_z());
   return std::max(r, c.min_corner_radius_m);
@@ -272,6 +272,7 @@ FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Pho
       const Pose& pose = photos[static_cast<std::size_t>(w.photo)].pose;
       w.yaw_rad = st.yaw_rad + angle_diff(pose.yaw_rad, st.yaw_rad);
       w.pitch_rad = pose.pitch_rad;
+      w.aim_only = photos[static_cast<std::size_t>(w.photo)].aim_only;
     }
     if (n + 1 < kept.size()) {
       double fastest = 0.0;
@@ -297,6 +298,24 @@ int PhotoTriggers::triggered() const {
   int n = 0;
   for (const PhotoRun& r : runs) n += r.count;
   return n;
+}
+
+std::vector<Photo> PhotoTriggers::waypoint_photos(const std::vector<Photo>& photos, std::vector<int>& photo_of) const {
+  photo_of.clear();
+  std::size_t i = 0;
+  for (int a : anchors) {
+    for (; i < aims.size() && aims[i] < a; ++i) photo_of.push_back(-1 - aims[i]);
+    photo_of.push_back(a);
+  }
+  for (; i < aims.size(); ++i) photo_of.push_back(-1 - aims[i]);
+  std::vector<Photo> out;
+  for (int& k : photo_of) {
+    const bool aim = k < 0;
+    if (aim) k = -1 - k;
+    out.push_back(photos[static_cast<std::size_t>(k)]);
+    out.back().aim_only = aim;
+  }
+  return out;
 }
 
 PhotoTriggers photo_triggers(const std::vector<Photo>& photos, const std::vector<bool>& own_waypoint, double tolerance_s) {
@@ -330,9 +349,9 @@ PhotoTriggers photo_triggers(const std::vector<Photo>& photos, const std::vector
   return out;
 }
 
-std::vector<bool> photos_off_the_even_turn(const FollowPath& path, const std::vector<Photo>& photos,
-                                           const PhotoTriggers& triggers, double tolerance_deg) {
-  std::vector<bool> out(photos.size(), false);
+std::vector<int> photos_off_the_even_turn(const FollowPath& path, const std::vector<Photo>& photos,
+                                          const PhotoTriggers& triggers, double tolerance_deg) {
+  std::vector<int> out;
   const auto& w = path.waypoints;
   if (w.size() < 2) return out;
   std::size_t a = 0;
@@ -346,7 +365,7 @@ std::vector<bool> photos_off_the_even_turn(const FollowPath& path, const std::ve
       const double pitch = from.pitch_rad + u * (to.pitch_rad - from.pitch_rad);
       const double yaw = from.yaw_rad + u * (to.yaw_rad - from.yaw_rad);
       const double off = std::max(std::abs(p.pose.pitch_rad - pitch), std::abs(angle_diff(p.pose.yaw_rad, yaw)));
-      out[k] = off > deg2rad(tolerance_deg);
+      if (off > deg2rad(tolerance_deg)) out.push_back(static_cast<int>(k));
     }
   return out;
 }

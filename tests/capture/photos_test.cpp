@@ -90,14 +90,23 @@ TEST(PhotoSchedule, SpacedEvenlyBetweenViewpointsKeepsTheCountAndTheOverlap) {
   EXPECT_EQ(s.short_overlaps, 0);
   EXPECT_GE(s.min_overlap, 0.7);
 
-  // A photo added for views between the viewpoints: it and the stretch it lies in keep their instants.
+  // A photo added for views between the viewpoints keeps its instant, and the photos either side
+  // of it are spaced evenly from a viewpoint's photo to it and from it to the other's.
   PhotoSchedule v = schedule_photos(wall.flight, occupied, config);
-  const std::vector<Photo> before = v.photos;
-  v.photos.insert(v.photos.begin() + 2, Photo{0.5 * (v.photos[1].t_s + v.photos[2].t_s), wall.flight.samples[5].pose, -1, true});
+  const double added_t = 0.5 * (v.photos[1].t_s + v.photos[2].t_s);
+  v.photos.insert(v.photos.begin() + 2, Photo{added_t, wall.flight.samples[5].pose, -1, true});
   space_photos_evenly(v, wall.flight, occupied, config);
-  ASSERT_EQ(v.photos.size(), before.size() + 1);
+  ASSERT_EQ(v.photos.size(), n + 1);
   EXPECT_TRUE(v.photos[2].for_views);
-  for (std::size_t k = 0; k < before.size(); ++k) EXPECT_EQ(v.photos[k < 2 ? k : k + 1].t_s, before[k].t_s) << k;
+  EXPECT_EQ(v.photos[2].t_s, added_t);
+  EXPECT_NEAR(v.photos[1].t_s, 0.5 * added_t, 1e-9);
+  const double after = (40.0 - added_t) / static_cast<double>(n - 2);
+  for (std::size_t k = 3; k < n; ++k) EXPECT_NEAR(v.photos[k].t_s, added_t + after * static_cast<double>(k - 2), 1e-9) << k;
+  // A check that refuses every stretch keeps the overlap rule's instants.
+  PhotoSchedule kept = schedule_photos(wall.flight, occupied, config);
+  const std::vector<Photo> rule = kept.photos;
+  space_photos_evenly(kept, wall.flight, occupied, config, [](const auto&, const auto&) { return false; });
+  for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(kept.photos[k].t_s, rule[k].t_s) << k;
 }
 
 }  // namespace

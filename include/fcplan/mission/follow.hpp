@@ -27,6 +27,8 @@ struct Photo {
   double t_s = 0.0;
   Pose pose;
   int viewpoint = -1;  // row of viewpoints.csv, -1 for a photo between viewpoints
+  bool aim_only = false;  // a waypoint that aims the camera at this pose without taking a photo
+                          // (it gets the corner radius of a waypoint without a photo)
 };
 
 // When the trajectory passes each of `positions` (viewpoints in flight order): viewpoints are
@@ -50,7 +52,11 @@ struct PhotoRun {
 struct PhotoTriggers {
   std::vector<int> anchors;    // indices into the photos, increasing
   std::vector<PhotoRun> runs;  // per anchor: the run it starts
+  std::vector<int> aims;       // photos of runs that get an aim-only waypoint (increasing)
   int triggered() const;       // photos in the runs
+  // The photos follow_trajectory keeps a waypoint at: the anchors, and the aims (aim_only), in
+  // time order; `photo_of` gets, for each, its index into `photos`.
+  std::vector<Photo> waypoint_photos(const std::vector<Photo>& photos, std::vector<int>& photo_of) const;
 };
 // `own_waypoint` (per photo, or empty) names photos that must be anchors too.
 PhotoTriggers photo_triggers(const std::vector<Photo>& photos, const std::vector<bool>& own_waypoint = {},
@@ -82,6 +88,7 @@ struct FollowWaypoint {
   double ball_radius_m = 0.0;    // the clear ball's radius alone, before the legs' share (for a
                                  // controller with one radius for all, which fits it to short legs itself)
   int photo = -1;                // index into the photos, -1 when no photo is taken here
+  bool aim_only = false;         // that photo is aim_only: no photo is taken
 };
 
 struct FollowPath {
@@ -106,8 +113,8 @@ FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Pho
 // The photos of camera runs whose aim the flight cannot give them: a run's photo is taken between
 // two waypoints, and the camera turns evenly from one's pitch and heading to the next's, so a
 // photo whose own pitch or heading lies more than `tolerance_deg` off that even turn at its
-// instant needs a waypoint (per photo: true for those).
-std::vector<bool> photos_off_the_even_turn(const FollowPath& path, const std::vector<Photo>& photos,
+// instant needs a waypoint that aims there (PhotoTriggers::aims; increasing photo indices).
+std::vector<int> photos_off_the_even_turn(const FollowPath& path, const std::vector<Photo>& photos,
                                            const PhotoTriggers& triggers, double tolerance_deg);
 
 }  // namespace fcplan::mission

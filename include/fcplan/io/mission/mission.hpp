@@ -100,7 +100,7 @@ struct MissionWaypoint {
   bool aim = false;                // follow mode: the gimbal (and ArduPilot's heading) turns evenly
                                    // from one aim point to the next: every photo waypoint, and
                                    // between them the fewest waypoints that keep the even turns
-                                   // within kAimToleranceDeg of each waypoint's pitch and heading
+                                   // within kAimToleranceDeg of the run photos' pitch and heading
   int run_count = 0;               // follow mode: photos the camera takes after it by itself (the
   double run_interval_s = 0.0;     // photos photo + 1 .., one every run_interval_s; mission::PhotoRun)
   int viewpoint = -1;              // row of viewpoints.csv of that photo, -1 when none
@@ -180,8 +180,8 @@ Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& 
 // A planned pitch this close beyond the gimbal's range is at its bound (the planner's own pitch
 // saturates there, to rounding), not clamped.
 inline constexpr double kGimbalSlackDeg = 0.01;
-// How far the camera's even turns between aim points may stray from the trajectory's pitch and
-// heading at a waypoint (MissionWaypoint::aim): at 8 m a degree moves the image centre by 14 cm.
+// How far the camera's even turns between aim points may stray from a run photo's pitch and
+// heading (MissionWaypoint::aim): at 8 m a degree moves the image centre by 14 cm.
 inline constexpr double kAimToleranceDeg = 1.0;
 
 // The viewpoints whose photo pitch lies outside [min, max] degrees (by more than kGimbalSlackDeg) (photos of the mission), by
