@@ -120,13 +120,15 @@ def main():
                   "DJI": est(c["follow"], "wpml")}
         path = {"PX4": est(c["path"], "qgc"), "ArduPilot": est(c["path"], "qgc"), "DJI": est(c["path_wpml"], "wpml")}
         gimbal = sum(w["code"] == "gimbal_range" for w in export_of(c["follow"], "qgc")["warnings"])
-        rows.append("| %s | %.1f | %s | %s | %s / %s / %d | %.2f | %d | %d |" % (
+        runs = c["follow"]["follow"]["runs"]
+        aim = "%.1f / %.1f" % (runs["pitch_error_deg"]["p95"], runs["heading_error_deg"]["p95"]) if runs["photos"] else "-"
+        rows.append("| %s | %.1f | %s | %s | %s / %s / %d | %.2f | %d (%d) | %s | %d |" % (
             name, trajectory,
             " / ".join("%.0f (%.2fx)" % (follow[k], follow[k] / trajectory) for k in follow),
             " / ".join("%.0f" % path[k] for k in ("PX4", "DJI")),
             items(export_of(c["follow"], "qgc")), items(export_of(c["follow_ardupilot"], "qgc")),
             export_of(c["follow"], "wpml")["items"], c["follow"]["follow"]["min_leg_clearance_m"],
-            c["follow"]["photos"], gimbal))
+            c["follow"]["photos"], runs["photos"], aim, gimbal))
         for k in follow:
             ratio, saving = follow[k] / trajectory, 1.0 - follow[k] / path[k]
             targets.append("%s %s: %.3f x %s, %.0f %% shorter than path mode %s" % (
@@ -146,11 +148,14 @@ def main():
           "included), in seconds, against the trajectory's execution time; items are what the QGC plan holds "
           "(mission items; parts when split to fit PX4's 500 or ArduPilot's 700) and the KMZ's waypoints. "
           "Clearance: the legs' smallest distance to the cloud (the exporter's figure; "
-          "tests/io/mission_presets_test.cpp reads the missions back and checks it against the evaluation cloud)." % (
+          "tests/io/mission_presets_test.cpp reads the missions back and checks it against the evaluation cloud). "
+          "Photos: photos.csv's, in brackets those the camera's interval runs take between waypoint photos; aim: "
+          "mission_check.json `follow.runs`, the 95th percentile of how far the even turn between aim points lies "
+          "from a run photo's planned pitch / heading (deg, `--aim-tolerance` 10)." % (
               time.strftime("%Y-%m-%d"), args.build, ORIGIN), "",
           "| scene | trajectory (s) | follow estimate PX4 / ArduPilot / DJI (s) | path estimate PX4 / DJI (s) | "
-          "items PX4 / ArduPilot / DJI | min leg clearance (m) | photos | gimbal clamps |",
-          "| --- | --- | --- | --- | --- | --- | --- | --- |"] + rows + ["", "Targets: " + "; ".join(targets) + ".", END]
+          "items PX4 / ArduPilot / DJI | min leg clearance (m) | photos (by runs) | run aim p95 pitch / heading (deg) | gimbal clamps |",
+          "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"] + rows + ["", "Targets: " + "; ".join(targets) + ".", END]
     section = "\n".join(md)
     text = open(args.markdown).read() if os.path.exists(args.markdown) else "# Benchmark\n\n"
     pattern = re.compile(re.escape(BEGIN) + r".*?" + re.escape(END), re.S)
