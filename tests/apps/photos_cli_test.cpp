@@ -61,11 +61,17 @@ TEST(PhotosCsv, EveryPlanFolderHasThePhotosInTimeOrderWithOneAtEachViewpoint) {
       // The photo is taken where the flight passes its viewpoint (the trajectory meets each one).
       EXPECT_LT((p.pose.position - viewpoints[static_cast<std::size_t>(p.viewpoint)].pose.position).norm(), 0.05) << k;
     } else {
-      // Between viewpoints, a photo is one of trajectory.csv's samples (input frame, as written there).
-      const auto same = std::find_if(trajectory.begin(), trajectory.end(),
-                                     [&](const TimedPose& t) { return std::abs(t.t_s - p.t_s) < 1e-6; });
-      ASSERT_NE(same, trajectory.end()) << k;
-      EXPECT_LT((same->pose.position - p.pose.position).norm(), 1e-3) << k;
+      // Between viewpoints, a photo lies on the flight of trajectory.csv (input frame, as written
+      // there) at its instant: between two samples, as they interpolate it (the schedule's
+      // instants are spaced evenly, not on the samples).
+      const auto after = std::find_if(trajectory.begin(), trajectory.end(),
+                                      [&](const TimedPose& t) { return t.t_s >= p.t_s - 1e-9; });
+      ASSERT_NE(after, trajectory.end()) << k;
+      const TimedPose& b = *after;
+      const TimedPose& a = after == trajectory.begin() ? b : *(after - 1);
+      const double u = b.t_s > a.t_s ? (p.t_s - a.t_s) / (b.t_s - a.t_s) : 0.0;
+      const Vec3 at_t = a.pose.position + u * (b.pose.position - a.pose.position);
+      EXPECT_LT((at_t - p.pose.position).norm(), 1e-3) << k;
     }
   }
   for (std::size_t v = 0; v < at.size(); ++v) EXPECT_EQ(at[v], 1) << "viewpoint " << v;

@@ -69,5 +69,27 @@ TEST(MultiViewPhotos, OneViewAddsNothing) {
   for (std::size_t k = 0; k < photos.size(); ++k) EXPECT_EQ(s.photos[k].t_s, photos[k].t_s);
 }
 
+// ViewsKept lets a stretch move only when the wall's points seen by min_views photos do not fall:
+// the same photos again, or moved along the wall by a sample, pass; turned away from the wall, they
+// do not, and a refused stretch leaves the counts as they were.
+TEST(MultiViewPhotos, ViewsKeptRefusesAStretchThatLosesViews) {
+  const Wall wall;
+  PlannerConfig c = wall_config(3);
+  c.capture.interval_s = 1.0;  // a photo a metre: each point in about seven
+  const SparseOccupancy occupied = SparseOccupancy::of_points(wall.points, 0.4);
+  const PhotoSchedule s = schedule_photos(wall.flight, occupied, CaptureStageConfig(c));
+  ASSERT_GT(s.photos.size(), 20u);
+  ViewsKept keep(s, wall.points, CaptureStageConfig(c), 0.2);
+  const std::vector<Photo> stretch(s.photos.begin() + 5, s.photos.begin() + 15);
+  std::vector<Photo> away = stretch;
+  for (Photo& p : away) p.pose.yaw_rad += 3.14159;
+  EXPECT_FALSE(keep(stretch, away));
+  EXPECT_TRUE(keep(stretch, stretch));
+  std::vector<Photo> along = stretch;
+  for (Photo& p : along) p.pose.position.y() += 0.1;
+  EXPECT_TRUE(keep(stretch, along));  // in the middle of the flight, the others see the same points
+  EXPECT_FALSE(keep(along, away));
+}
+
 }  // namespace
 }  // namespace fcplan

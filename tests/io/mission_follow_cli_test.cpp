@@ -251,6 +251,11 @@ TEST(MissionFollowCli, PhotosCsvGivesThePhotos) {
   EXPECT_EQ(photos[1].in_run, 0);
   EXPECT_EQ(photos[5].in_run, 1);
   EXPECT_NEAR(photos[5].interval_s, 3.1, 1e-5);
+  // mission_check.json names the run photos and how far the camera's even turns lie from their aim.
+  const json& figures = check["follow"]["runs"];
+  EXPECT_EQ(figures["photos"].get<int>(), runs);
+  EXPECT_GE(figures["pitch_error_deg"]["max"].get<double>(), figures["pitch_error_deg"]["median"].get<double>());
+  EXPECT_LE(figures["heading_error_deg"]["max"].get<double>(), 10.0 + 1e-6);  // --aim-tolerance
   // A row off the trajectory means photos.csv is of another plan: refused.
   rows[2].pose.position.x() += 3.0;
   io::write_photos_csv((dir / "photos.csv").string(), rows);

@@ -251,5 +251,37 @@ TEST(PhotoTriggers, EvenPhotosBetweenWaypointPhotosAreRuns) {
   EXPECT_EQ(k, photos.size());
 }
 
+// A run's photo off the even turn between the waypoints around it (by more than the tolerance in
+// pitch or heading) is named for a waypoint of its own.
+TEST(PhotoTriggers, PhotosOffTheEvenTurnAreNamed) {
+  mission::FollowPath path;
+  mission::FollowWaypoint a, b;
+  b.t_s = 10.0;
+  b.pitch_rad = deg2rad(10.0);
+  b.yaw_rad = deg2rad(20.0);
+  path.waypoints = {a, b};
+  const auto photo = [](double t, double pitch_deg, double yaw_deg) {
+    return mission::Photo{t, Pose{Vec3::Zero(), deg2rad(pitch_deg), deg2rad(yaw_deg)}, -1};
+  };
+  // On the even turn at 2.5 s; 20 deg of heading off at 5 s; 2 deg of pitch off at 7.5 s.
+  const std::vector<mission::Photo> photos = {photo(0, 0, 0), photo(2.5, 2.5, 5), photo(5, 5, 30), photo(7.5, 9.5, 15),
+                                              photo(10, 10, 20)};
+  const mission::PhotoTriggers t = mission::photo_triggers(photos);
+  ASSERT_EQ(t.anchors, (std::vector<int>{0, 4}));
+  EXPECT_EQ(mission::photos_off_the_even_turn(path, photos, t, 3.0), (std::vector<int>{2}));
+  EXPECT_EQ(mission::photos_off_the_even_turn(path, photos, t, 1.5), (std::vector<int>{2, 3}));
+  // Named as aims, they join the anchors as aim-only waypoint photos, in time order.
+  mission::PhotoTriggers with = t;
+  with.aims = {2, 3};
+  std::vector<int> of;
+  const auto kept = with.waypoint_photos(photos, of);
+  EXPECT_EQ(of, (std::vector<int>{0, 2, 3, 4}));
+  ASSERT_EQ(kept.size(), 4u);
+  EXPECT_FALSE(kept[0].aim_only);
+  EXPECT_TRUE(kept[1].aim_only);
+  EXPECT_TRUE(kept[2].aim_only);
+  EXPECT_FALSE(kept[3].aim_only);
+}
+
 }  // namespace
 }  // namespace fcplan
