@@ -51,7 +51,7 @@ void mark_aim_points(Mission& m, double tolerance_deg) {
     const auto test = [&](double t, double pitch_deg, double yaw_rad) {
       const double u = (t - w[a].t_s) / span;
       const double pitch = w[a].gimbal_command_deg + u * (w[b].gimbal_command_deg - w[a].gimbal_command_deg);
-      const double yaw = w[a].yaw_rad + u * angle_diff(w[b].yaw_rad, w[a].yaw_rad);
+      const double yaw = w[a].yaw_rad + u * (w[b].yaw_rad - w[a].yaw_rad);  // the planned turn (continuous yaw)
       const double off = std::max(std::abs(pitch_deg - pitch), std::abs(rad2deg(angle_diff(yaw_rad, yaw))));
       if (off > worst) worst = off, worst_t = t;
     };

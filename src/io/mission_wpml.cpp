@@ -70,8 +70,9 @@ void heading_param(XmlWriter& x, const std::string& tag, double heading_deg) {
   x.close();
 }
 
-// An action group of waypoints [start, end], its actions to follow (close it after them).
-void open_action_group(XmlWriter& x, int group_id, int start, int end, const char* trigger) {
+// An action group of waypoints [start, end], its actions to follow (close it after them); the
+// trigger's parameter when it has one (multipleTiming: s).
+void open_action_group(XmlWriter& x, int group_id, int start, int end, const char* trigger, double param = -1.0) {
   x.open("wpml:actionGroup");
   x.leaf("wpml:actionGroupId", group_id);
   x.leaf("wpml:actionGroupStartIndex", start);
@@ -79,6 +80,7 @@ void open_action_group(XmlWriter& x, int group_id, int start, int end, const cha
   x.leaf("wpml:actionGroupMode", "sequence");
   x.open("wpml:actionTrigger");
   x.leaf("wpml:actionTriggerType", trigger);
+  if (param > 0.0) x.leaf("wpml:actionTriggerParam", num(param, 6));
   x.close();
 }
 
@@ -103,15 +105,7 @@ void photo_on_the_fly(XmlWriter& x, const MissionWaypoint& w, int index, int gro
 // Follow mode: a run of photos, one every `interval_s` from waypoint `index` to `end` (the next
 // photo waypoint), the camera's own (multipleTiming: "interval time in s").
 void photo_run(XmlWriter& x, const MissionWaypoint& w, int index, int end, int group_id, const WpmlOptions& o) {
-  x.open("wpml:actionGroup");
-  x.leaf("wpml:actionGroupId", group_id);
-  x.leaf("wpml:actionGroupStartIndex", index);
-  x.leaf("wpml:actionGroupEndIndex", end);
-  x.leaf("wpml:actionGroupMode", "sequence");
-  x.open("wpml:actionTrigger");
-  x.leaf("wpml:actionTriggerType", "multipleTiming");
-  x.leaf("wpml:actionTriggerParam", num(w.run_interval_s, 6));
-  x.close();
+  open_action_group(x, group_id, index, end, "multipleTiming", w.run_interval_s);
   take_photo(x, w, 0, o);
   x.close();
 }
