@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -329,8 +330,19 @@ io::Mission build(const ExportFlags& f, const io::PlanFolder& plan, const io::Ge
     return mission::follow_trajectory(trajectory, triggers.waypoint_photos(photos, photo_of), clearance->legs(), config);
   };
   mission::FollowPath path = follow();
-  triggers.aims = mission::photos_off_the_even_turn(path, photos, triggers, f.aim_tolerance_deg);
-  if (!triggers.aims.empty()) path = follow();
+  // The waypoints move when aims are added: again until every run photo is within the tolerance.
+  constexpr int kAimPasses = 4;
+  for (int pass = 0; pass < kAimPasses; ++pass) {
+    std::vector<int> off = mission::photos_off_the_even_turn(path, photos, triggers, f.aim_tolerance_deg);
+    off.erase(std::remove_if(off.begin(), off.end(),
+                             [&](int k) { return std::binary_search(triggers.aims.begin(), triggers.aims.end(), k); }),
+              off.end());
+    if (off.empty()) break;
+    std::vector<int> aims;
+    std::merge(triggers.aims.begin(), triggers.aims.end(), off.begin(), off.end(), std::back_inserter(aims));
+    triggers.aims = std::move(aims);
+    path = follow();
+  }
   spdlog::info("following the trajectory: {} waypoints within {:.2f} m of it (tolerance {} m), legs at least {:.2f} m "
                "from the cloud; {} photos at {}, {} of them at waypoints and {} taken by the camera's interval runs",
                path.waypoints.size(), path.max_deviation_m, f.follow_tolerance_m, path.min_leg_clearance_m,
