@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -38,6 +39,7 @@ struct ExportFlags {
   std::string dir, origin, utm, offset, home, gimbal_range, autopilot = "px4", out, follow, cloud, photos = "all";
   std::vector<std::string> formats;
   double heading_deg = 90.0, takeoff_height_m = 2.5, hold_s = 1.0, follow_tolerance_m = 0.2, photo_radius_m = 1.0;
+  double aim_tolerance_deg = 10.0;
   std::optional<double> speed_mps;  // not given: the plan's limits.v_max_mps
   bool force = false, no_setpoints = false;
   double acceptance_radius_m = 2.0, max_height_m = 120.0, max_leg_m = 1000.0;
@@ -319,15 +321,37 @@ io::Mission build(const ExportFlags& f, const io::PlanFolder& plan, const io::Ge
   Trajectory trajectory = *plan.trajectory;
   trajectory.set_pitch_range(std::max(trajectory.pitch_min_rad(), deg2rad(options.gimbal_pitch_min_deg)),
                              std::min(trajectory.pitch_max_rad(), deg2rad(options.gimbal_pitch_max_deg)));
-  const mission::FollowPath path = mission::follow_trajectory(trajectory, photos, clearance->legs(), config);
+  // Photos evenly spaced between two waypoint photos are the camera's own (a run), not waypoints;
+  // a run's photo whose aim the even turn between the waypoints around it misses gets a waypoint
+  // that aims there (and takes no photo).
+  mission::PhotoTriggers triggers = mission::photo_triggers(photos);
+  std::vector<int> photo_of;
+  const auto follow = [&] {
+    return mission::follow_trajectory(trajectory, triggers.waypoint_photos(photos, photo_of), clearance->legs(), config);
+  };
+  mission::FollowPath path = follow();
+  // The waypoints move when aims are added: again until every run photo is within the tolerance.
+  constexpr int kAimPasses = 4;
+  for (int pass = 0; pass < kAimPasses; ++pass) {
+    std::vector<int> off = mission::photos_off_the_even_turn(path, photos, triggers, f.aim_tolerance_deg);
+    off.erase(std::remove_if(off.begin(), off.end(),
+                             [&](int k) { return std::binary_search(triggers.aims.begin(), triggers.aims.end(), k); }),
+              off.end());
+    if (off.empty()) break;
+    std::vector<int> aims;
+    std::merge(triggers.aims.begin(), triggers.aims.end(), off.begin(), off.end(), std::back_inserter(aims));
+    triggers.aims = std::move(aims);
+    path = follow();
+  }
   spdlog::info("following the trajectory: {} waypoints within {:.2f} m of it (tolerance {} m), legs at least {:.2f} m "
-               "from the cloud; {} photos at {}",
+               "from the cloud; {} photos at {}, {} of them at waypoints and {} taken by the camera's interval runs",
                path.waypoints.size(), path.max_deviation_m, f.follow_tolerance_m, path.min_leg_clearance_m,
-               photos.size(), photos_from == "photos.csv" ? "the rows of photos.csv" : "the viewpoints");
+               photos.size(), photos_from == "photos.csv" ? "the rows of photos.csv" : "the viewpoints",
+               triggers.anchors.size(), triggers.triggered());
   if (path.forced_legs > 0)
     spdlog::warn("leg_clearance: {} stretches of a few centimetres fail the leg test where the trajectory itself runs; "
                  "kept as the trajectory flies them", path.forced_legs);
-  return io::build_follow_mission(plan, path, photos, photos_from, georef, options);
+  return io::build_follow_mission(plan, path, photos, photos_from, georef, options, &triggers);
 }
 
 // One flight's mission files in DIR: mission<suffix>.plan|kmz|kml, setpoints<suffix>.csv and
@@ -393,6 +417,7 @@ int run_export(const ExportFlags& f) {
   io::parse_autopilot(f.autopilot);
   if (!f.follow.empty()) io::parse_flight_mode(f.follow);
   if (!(f.follow_tolerance_m > 0.0)) throw InputError("--follow-tolerance must be > 0 m");
+  if (!(f.aim_tolerance_deg > 0.0)) throw InputError("--aim-tolerance must be > 0 deg");
   if (!(f.acceptance_radius_m > 0.0)) throw InputError("--acceptance-radius must be > 0 m");
   if (!(f.photo_radius_m > 0.0)) throw InputError("--photo-radius must be > 0 m");
   if (f.kml_altitude != "relative" && f.kml_altitude != "absolute")
@@ -451,6 +476,10 @@ void register_export(CLI::App& app) {
   cmd->add_option("--follow", f->follow, "trajectory: fly the optimised trajectory without stopping (the default when the plan has "
                   "trajectory_pieces.json); path: stop and go at each viewpoint");
   cmd->add_option("--follow-tolerance", f->follow_tolerance_m, "Follow mode: the waypoints' legs stay this close to the trajectory, m")->capture_default_str();
+  cmd->add_option("--aim-tolerance", f->aim_tolerance_deg,
+                  "Follow mode: a photo of a camera run whose pitch or heading lies further than this off the even "
+                  "turn between the waypoints around it gets a waypoint that aims there, deg")
+      ->capture_default_str();
   cmd->add_option("--photos", f->photos,
                   "Follow mode: all (every photo of photos.csv, the overlap photogrammetry needs) or viewpoints "
                   "(one at each viewpoint: far fewer mission items)")

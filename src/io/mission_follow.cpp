@@ -1,5 +1,9 @@
 // The follow mode's mission: the waypoints of mission::follow_trajectory in flight-controller terms.
+#include <algorithm>
+#include <cmath>
 #include <sstream>
+
+#include "fcplan/core/angles.hpp"
 
 #include "fcplan/core/error.hpp"
 #include "fcplan/io/mission/mission.hpp"
@@ -19,6 +23,56 @@ void check_on_trajectory(const PhotoRow& row, std::size_t k, const Trajectory& t
     << row.pose.position.z() << ") is " << off << " m from where the trajectory is at t = " << row.t_s
     << " s; photos.csv and trajectory_pieces.json are not of one plan (re-plan, or export with --follow path)";
   throw InputError(m.str());
+}
+
+// The waypoints the camera is aimed at (the gimbal's pitch, and ArduPilot's heading, turn evenly
+// from one to the next): every photo waypoint, and between two of them the fewest waypoints such
+// that the even turns stay within `tolerance_deg` of the planned pitch and heading of every photo
+// of a camera run (Douglas-Peucker over time, split at the waypoint nearest the worst photo). A
+// run's photo between two waypoints that are both aim points already keeps what is left
+// (mission::photos_off_the_even_turn gives such photos a waypoint of their own).
+void mark_aim_points(Mission& m, double tolerance_deg) {
+  auto& w = m.waypoints;
+  const std::size_t n = w.size();
+  struct Instant {
+    double t_s, pitch_deg, yaw_rad;
+  };
+  std::vector<Instant> instants;  // the run photos, in time order
+  for (const auto& wp : w)
+    for (int i = 1; wp.photo >= 0 && i <= wp.run_count; ++i) {
+      const mission::Photo& p = m.photos[static_cast<std::size_t>(wp.photo + i)];
+      instants.push_back({p.t_s, std::clamp(rad2deg(p.pose.pitch_rad), m.gimbal_pitch_min_deg, m.gimbal_pitch_max_deg),
+                          p.pose.yaw_rad});
+    }
+  const auto split = [&](auto&& self, std::size_t a, std::size_t b) -> void {
+    if (b <= a + 1) return;
+    const double span = std::max(w[b].t_s - w[a].t_s, 1e-9);
+    double worst = 0.0, worst_t = 0.0;
+    const auto test = [&](double t, double pitch_deg, double yaw_rad) {
+      const double u = (t - w[a].t_s) / span;
+      const double pitch = w[a].gimbal_command_deg + u * (w[b].gimbal_command_deg - w[a].gimbal_command_deg);
+      const double yaw = w[a].yaw_rad + u * (w[b].yaw_rad - w[a].yaw_rad);  // the planned turn (continuous yaw)
+      const double off = std::max(std::abs(pitch_deg - pitch), std::abs(rad2deg(angle_diff(yaw_rad, yaw))));
+      if (off > worst) worst = off, worst_t = t;
+    };
+    const auto from = std::upper_bound(instants.begin(), instants.end(), w[a].t_s,
+                                       [](double t, const Instant& i) { return t < i.t_s; });
+    for (auto i = from; i != instants.end() && i->t_s < w[b].t_s; ++i) test(i->t_s, i->pitch_deg, i->yaw_rad);
+    if (worst <= tolerance_deg) return;
+    std::size_t at = a + 1;
+    for (std::size_t k = a + 1; k < b; ++k)
+      if (std::abs(w[k].t_s - worst_t) < std::abs(w[at].t_s - worst_t)) at = k;
+    w[at].aim = true;
+    self(self, a, at);
+    self(self, at, b);
+  };
+  std::size_t last = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (w[k].photo < 0 && k + 1 < n) continue;
+    w[k].aim = w[k].photo >= 0;
+    split(split, last, k);
+    last = k;
+  }
 }
 
 }  // namespace
@@ -61,7 +115,8 @@ std::vector<mission::Photo> follow_photos(const PlanFolder& plan, std::string& s
 
 Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& path,
                              const std::vector<mission::Photo>& photos, const std::string& photos_from,
-                             const Georeference& georef, const MissionOptions& o) {
+                             const Georeference& georef, const MissionOptions& o,
+                             const mission::PhotoTriggers* triggers) {
   const auto& w = path.waypoints;
   if (w.size() < 2) throw InputError("the trajectory has fewer than two waypoints to fly; check the plan folder");
   Mission m = detail::start_mission(FlightMode::trajectory, w.front().position, w.back().position, georef, o);
@@ -80,10 +135,15 @@ Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& 
   const bool hover_replaces_end = m.ends_at_home && !m.takeoff_to_start && w.back().photo < 0;
   const std::size_t last = hover_replaces_end ? n - 2 : n - 1;
   std::vector<bool> photographed(plan.viewpoints.size(), false);
+  std::vector<int> photo_of, anchor_of(photos.size(), -1);  // the path's photos in `photos`; anchors' slots
+  if (triggers) {
+    triggers->waypoint_photos(photos, photo_of);
+    for (std::size_t a = 0; a < triggers->anchors.size(); ++a) anchor_of.at(static_cast<std::size_t>(triggers->anchors[a])) = static_cast<int>(a);
+  }
   for (std::size_t k = first; k <= last; ++k) {
     const auto& f = w[k];
     WaypointRole role = WaypointRole::pass_through;
-    if (f.photo >= 0) role = WaypointRole::photo;
+    if (f.photo >= 0 && !f.aim_only) role = WaypointRole::photo;
     else if (k == 0) role = WaypointRole::start;
     else if (m.ends_at_home && k + 1 == n) role = WaypointRole::home_hover;
     MissionWaypoint mw = make(role, Pose{f.position, f.pitch_rad, f.yaw_rad});
@@ -92,8 +152,19 @@ Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& 
     mw.corner_radius_m = f.corner_radius_m;
     mw.ball_radius_m = f.ball_radius_m;
     mw.photo = f.photo;
-    if (f.photo >= 0) {
-      mw.viewpoint = photos[static_cast<std::size_t>(f.photo)].viewpoint;
+    if (f.photo >= 0 && triggers) {
+      mw.photo = photo_of.at(static_cast<std::size_t>(f.photo));
+      const int a = anchor_of[static_cast<std::size_t>(mw.photo)];
+      if (f.aim_only) {
+        mw.photo = -1;
+        mw.aim = true;
+      } else {
+        mw.run_count = triggers->runs.at(static_cast<std::size_t>(a)).count;
+        mw.run_interval_s = triggers->runs.at(static_cast<std::size_t>(a)).interval_s;
+      }
+    }
+    if (mw.photo >= 0) {
+      mw.viewpoint = photos[static_cast<std::size_t>(mw.photo)].viewpoint;
       if (mw.viewpoint >= 0 && mw.viewpoint < static_cast<int>(photographed.size())) photographed[mw.viewpoint] = true;
     }
     m.waypoints.push_back(mw);
@@ -104,6 +175,7 @@ Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& 
     m.waypoints.push_back(hover);
   }
   m.speed_mps = w[first == 0 ? 0 : first - 1].speed_mps;  // the leg from the takeoff's top
+  mark_aim_points(m, kAimToleranceDeg);
   if (photos_from == "viewpoints")
     for (std::size_t v = 0; v < photographed.size(); ++v)
       if (!photographed[v]) m.viewpoints_not_on_path.push_back(static_cast<int>(v));

@@ -70,8 +70,9 @@ void heading_param(XmlWriter& x, const std::string& tag, double heading_deg) {
   x.close();
 }
 
-// An action group of waypoints [start, end], its actions to follow (close it after them).
-void open_action_group(XmlWriter& x, int group_id, int start, int end, const char* trigger) {
+// An action group of waypoints [start, end], its actions to follow (close it after them); the
+// trigger's parameter when it has one (multipleTiming: s).
+void open_action_group(XmlWriter& x, int group_id, int start, int end, const char* trigger, double param = -1.0) {
   x.open("wpml:actionGroup");
   x.leaf("wpml:actionGroupId", group_id);
   x.leaf("wpml:actionGroupStartIndex", start);
@@ -79,6 +80,7 @@ void open_action_group(XmlWriter& x, int group_id, int start, int end, const cha
   x.leaf("wpml:actionGroupMode", "sequence");
   x.open("wpml:actionTrigger");
   x.leaf("wpml:actionTriggerType", trigger);
+  if (param > 0.0) x.leaf("wpml:actionTriggerParam", num(param, 6));
   x.close();
 }
 
@@ -96,6 +98,14 @@ void take_photo(XmlWriter& x, const MissionWaypoint& w, int action_id, const Wpm
 // Follow mode: the photo on arrival, flying through.
 void photo_on_the_fly(XmlWriter& x, const MissionWaypoint& w, int index, int group_id, const WpmlOptions& o) {
   open_action_group(x, group_id, index, index, "reachPoint");
+  take_photo(x, w, 0, o);
+  x.close();
+}
+
+// Follow mode: a run of photos, one every `interval_s` from waypoint `index` to `end` (the next
+// photo waypoint), the camera's own (multipleTiming: "interval time in s").
+void photo_run(XmlWriter& x, const MissionWaypoint& w, int index, int end, int group_id, const WpmlOptions& o) {
+  open_action_group(x, group_id, index, end, "multipleTiming", w.run_interval_s);
   take_photo(x, w, 0, o);
   x.close();
 }
@@ -181,6 +191,11 @@ void placemark(XmlWriter& x, const Mission& m, const std::vector<MissionWaypoint
   if (w.photo >= 0) {
     if (follow) photo_on_the_fly(x, w, index, group_id++, o);
     else photo_actions(x, w, index, group_id++, o);
+  }
+  if (follow && w.run_count > 0) {
+    std::size_t end = i + 1;
+    while (end + 1 < wps.size() && wps[end].photo < 0) ++end;
+    photo_run(x, w, index, static_cast<int>(end), group_id++, o);
   }
   if (follow && i + 1 < wps.size() && std::abs(wps[i + 1].gimbal_command_deg - w.gimbal_command_deg) > 0.005)
     gimbal_along_leg(x, wps[i + 1].gimbal_command_deg, index, group_id++, o);

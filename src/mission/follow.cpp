@@ -209,7 +209,7 @@ constexpr double kLegShare = 0.49;
 // The radius of the ball around waypoint k that keeps the drone radius from the cloud and the
 // floor, at most the configured one.
 double ball_radius(const FollowWaypoint& w, const LegClearance& clearance, const FollowConfig& c) {
-  double r = w.photo >= 0 ? c.photo_corner_radius_m : c.max_corner_radius_m;
+  double r = w.photo >= 0 && !w.aim_only ? c.photo_corner_radius_m : c.max_corner_radius_m;
   r = std::min(r, clearance.point_clearance(w.position) - clearance.drone_radius_m());
   if (w.position.z() >= clearance.floor_z()) r = std::min(r, w.position.z() - clearance.floor_z());
   return std::max(r, c.min_corner_radius_m);
@@ -272,6 +272,7 @@ FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Pho
       const Pose& pose = photos[static_cast<std::size_t>(w.photo)].pose;
       w.yaw_rad = st.yaw_rad + angle_diff(pose.yaw_rad, st.yaw_rad);
       w.pitch_rad = pose.pitch_rad;
+      w.aim_only = photos[static_cast<std::size_t>(w.photo)].aim_only;
     }
     if (n + 1 < kept.size()) {
       double fastest = 0.0;
@@ -291,6 +292,82 @@ FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Pho
   }
   set_corner_radii(path, clearance, c);
   return path;
+}
+
+int PhotoTriggers::triggered() const {
+  int n = 0;
+  for (const PhotoRun& r : runs) n += r.count;
+  return n;
+}
+
+std::vector<Photo> PhotoTriggers::waypoint_photos(const std::vector<Photo>& photos, std::vector<int>& photo_of) const {
+  photo_of.clear();
+  std::size_t i = 0;
+  for (int a : anchors) {
+    for (; i < aims.size() && aims[i] < a; ++i) photo_of.push_back(-1 - aims[i]);
+    photo_of.push_back(a);
+  }
+  for (; i < aims.size(); ++i) photo_of.push_back(-1 - aims[i]);
+  std::vector<Photo> out;
+  for (int& k : photo_of) {
+    const bool aim = k < 0;
+    if (aim) k = -1 - k;
+    out.push_back(photos[static_cast<std::size_t>(k)]);
+    out.back().aim_only = aim;
+  }
+  return out;
+}
+
+PhotoTriggers photo_triggers(const std::vector<Photo>& photos, const std::vector<bool>& own_waypoint, double tolerance_s) {
+  PhotoTriggers out;
+  const std::size_t n = photos.size();
+  // Photos a + 1 .. j - 1 lie at even instants between photos a and j.
+  const auto even = [&](std::size_t a, std::size_t j) {
+    const double step = (photos[j].t_s - photos[a].t_s) / static_cast<double>(j - a);
+    for (std::size_t k = a + 1; k < j; ++k)
+      if (std::abs(photos[k].t_s - (photos[a].t_s + static_cast<double>(k - a) * step)) > tolerance_s) return false;
+    return true;
+  };
+  std::size_t a = 0;
+  while (a < n) {
+    // The farthest next anchor: no further than the next viewpoint's photo (or the last photo).
+    std::size_t limit = a + 1;
+    const auto anchor = [&](std::size_t k) { return photos[k].viewpoint >= 0 || (k < own_waypoint.size() && own_waypoint[k]); };
+    while (limit + 1 < n && !anchor(limit)) ++limit;
+    std::size_t j = std::min(a + 1, n);
+    for (std::size_t c = a + 2; c <= limit && c < n; ++c)
+      if (even(a, c)) j = c;
+    // A run of one is its own waypoint photo: a camera asked for one image takes it at once
+    // (ArduPilot's IMAGE_START_CAPTURE with 1 image is a single photo).
+    if (j == a + 2) j = a + 1;
+    out.anchors.push_back(static_cast<int>(a));
+    PhotoRun run;
+    if (j < n && j > a + 1) run = {static_cast<int>(j - a - 1), (photos[j].t_s - photos[a].t_s) / static_cast<double>(j - a)};
+    out.runs.push_back(run);
+    a = j;
+  }
+  return out;
+}
+
+std::vector<int> photos_off_the_even_turn(const FollowPath& path, const std::vector<Photo>& photos,
+                                          const PhotoTriggers& triggers, double tolerance_deg) {
+  std::vector<int> out;
+  const auto& w = path.waypoints;
+  if (w.size() < 2) return out;
+  std::size_t a = 0;
+  for (std::size_t r = 0; r < triggers.anchors.size(); ++r)
+    for (int i = 1; i <= triggers.runs[r].count; ++i) {
+      const auto k = static_cast<std::size_t>(triggers.anchors[r] + i);
+      const Photo& p = photos[k];
+      while (a + 2 < w.size() && w[a + 1].t_s <= p.t_s) ++a;
+      const FollowWaypoint &from = w[a], &to = w[a + 1];
+      const double u = std::clamp((p.t_s - from.t_s) / std::max(to.t_s - from.t_s, 1e-9), 0.0, 1.0);
+      const double pitch = from.pitch_rad + u * (to.pitch_rad - from.pitch_rad);
+      const double yaw = from.yaw_rad + u * (to.yaw_rad - from.yaw_rad);
+      const double off = std::max(std::abs(p.pose.pitch_rad - pitch), std::abs(angle_diff(p.pose.yaw_rad, yaw)));
+      if (off > deg2rad(tolerance_deg)) out.push_back(static_cast<int>(k));
+    }
+  return out;
 }
 
 }  // namespace fcplan::mission

@@ -66,5 +66,48 @@ TEST(PhotoSchedule, AnIntervalTakesAPhotoEveryIntervalBesidesTheViewpoints) {
     }
 }
 
+// Spaced evenly for the mission's camera runs: as many photos as the overlap rule placed, at even
+// instants between the viewpoints' photos, on the flight (its pose there), a photo added for views
+// kept where it is with the photos around it; on the wall flown at constant speed even instants
+// are even steps, so the overlap still holds.
+TEST(PhotoSchedule, SpacedEvenlyBetweenViewpointsKeepsTheCountAndTheOverlap) {
+  const Wall wall;
+  const SparseOccupancy occupied = SparseOccupancy::of_points(wall.points, 0.2);
+  const CaptureStageConfig config = capture_config(0.7);
+  PhotoSchedule s = schedule_photos(wall.flight, occupied, config);
+  const std::size_t n = s.photos.size();
+  ASSERT_GE(n, 4u);
+  space_photos_evenly(s, wall.flight, occupied, config);
+  ASSERT_EQ(s.photos.size(), n);
+  const double step = 40.0 / static_cast<double>(n - 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    EXPECT_NEAR(s.photos[k].t_s, step * static_cast<double>(k), 1e-9) << k;
+    EXPECT_LT((s.photos[k].pose.position - Vec3(-kWallDistance, -20.0 + s.photos[k].t_s, 5.0)).norm(), 1e-9);
+    if (k > 0) {
+      EXPECT_GE(s.photos[k].t_s - s.photos[k - 1].t_s, config.capture.advanced.min_photo_interval_s);
+    }
+  }
+  EXPECT_EQ(s.short_overlaps, 0);
+  EXPECT_GE(s.min_overlap, 0.7);
+
+  // A photo added for views between the viewpoints keeps its instant, and the photos either side
+  // of it are spaced evenly from a viewpoint's photo to it and from it to the other's.
+  PhotoSchedule v = schedule_photos(wall.flight, occupied, config);
+  const double added_t = 0.5 * (v.photos[1].t_s + v.photos[2].t_s);
+  v.photos.insert(v.photos.begin() + 2, Photo{added_t, wall.flight.samples[5].pose, -1, true});
+  space_photos_evenly(v, wall.flight, occupied, config);
+  ASSERT_EQ(v.photos.size(), n + 1);
+  EXPECT_TRUE(v.photos[2].for_views);
+  EXPECT_EQ(v.photos[2].t_s, added_t);
+  EXPECT_NEAR(v.photos[1].t_s, 0.5 * added_t, 1e-9);
+  const double after = (40.0 - added_t) / static_cast<double>(n - 2);
+  for (std::size_t k = 3; k < n; ++k) EXPECT_NEAR(v.photos[k].t_s, added_t + after * static_cast<double>(k - 2), 1e-9) << k;
+  // A check that refuses every stretch keeps the overlap rule's instants.
+  PhotoSchedule kept = schedule_photos(wall.flight, occupied, config);
+  const std::vector<Photo> rule = kept.photos;
+  space_photos_evenly(kept, wall.flight, occupied, config, [](const auto&, const auto&) { return false; });
+  for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(kept.photos[k].t_s, rule[k].t_s) << k;
+}
+
 }  // namespace
 }  // namespace fcplan

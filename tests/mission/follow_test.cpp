@@ -224,5 +224,64 @@ TEST(FollowReduction, BadConfigIsNamed) {
   EXPECT_THROW(mission::follow_trajectory(Trajectory{}, {}, free, FollowConfig{}), InputError);
 }
 
+// Camera runs: photos at even instants between two waypoint photos are taken by the camera (a
+// count and an interval after the first); a viewpoint's photo always has its waypoint; uneven
+// photos and a single photo between two keep theirs.
+TEST(PhotoTriggers, EvenPhotosBetweenWaypointPhotosAreRuns) {
+  const auto photo = [](double t, int viewpoint) { return mission::Photo{t, Pose{}, viewpoint}; };
+  // Viewpoints at 0, 4 and 7; even photos between them; then two uneven ones to the last at 10.
+  const std::vector<mission::Photo> photos = {photo(0, 0),   photo(1, -1), photo(2, -1),  photo(3, -1),
+                                              photo(4, 1),   photo(5.5, -1), photo(7, 2), photo(7.6, -1),
+                                              photo(9.5, -1), photo(10, -1)};
+  const mission::PhotoTriggers t = mission::photo_triggers(photos);
+  EXPECT_EQ(t.anchors, (std::vector<int>{0, 4, 5, 6, 7, 8, 9}));
+  ASSERT_EQ(t.runs.size(), t.anchors.size());
+  EXPECT_EQ(t.runs[0].count, 3);
+  EXPECT_NEAR(t.runs[0].interval_s, 1.0, 1e-12);
+  for (std::size_t k = 1; k < t.runs.size(); ++k) EXPECT_EQ(t.runs[k].count, 0) << k;
+  EXPECT_EQ(t.triggered(), 3);
+  // Every photo is an anchor or in the run of the anchor before it, at its instant.
+  std::size_t k = 0;
+  for (std::size_t a = 0; a < t.anchors.size(); ++a) {
+    ASSERT_EQ(t.anchors[a], static_cast<int>(k));
+    for (int i = 1; i <= t.runs[a].count; ++i)
+      EXPECT_NEAR(photos[k + i].t_s, photos[k].t_s + i * t.runs[a].interval_s, 1e-9);
+    k += 1 + static_cast<std::size_t>(t.runs[a].count);
+  }
+  EXPECT_EQ(k, photos.size());
+}
+
+// A run's photo off the even turn between the waypoints around it (by more than the tolerance in
+// pitch or heading) is named for a waypoint of its own.
+TEST(PhotoTriggers, PhotosOffTheEvenTurnAreNamed) {
+  mission::FollowPath path;
+  mission::FollowWaypoint a, b;
+  b.t_s = 10.0;
+  b.pitch_rad = deg2rad(10.0);
+  b.yaw_rad = deg2rad(20.0);
+  path.waypoints = {a, b};
+  const auto photo = [](double t, double pitch_deg, double yaw_deg) {
+    return mission::Photo{t, Pose{Vec3::Zero(), deg2rad(pitch_deg), deg2rad(yaw_deg)}, -1};
+  };
+  // On the even turn at 2.5 s; 20 deg of heading off at 5 s; 2 deg of pitch off at 7.5 s.
+  const std::vector<mission::Photo> photos = {photo(0, 0, 0), photo(2.5, 2.5, 5), photo(5, 5, 30), photo(7.5, 9.5, 15),
+                                              photo(10, 10, 20)};
+  const mission::PhotoTriggers t = mission::photo_triggers(photos);
+  ASSERT_EQ(t.anchors, (std::vector<int>{0, 4}));
+  EXPECT_EQ(mission::photos_off_the_even_turn(path, photos, t, 3.0), (std::vector<int>{2}));
+  EXPECT_EQ(mission::photos_off_the_even_turn(path, photos, t, 1.5), (std::vector<int>{2, 3}));
+  // Named as aims, they join the anchors as aim-only waypoint photos, in time order.
+  mission::PhotoTriggers with = t;
+  with.aims = {2, 3};
+  std::vector<int> of;
+  const auto kept = with.waypoint_photos(photos, of);
+  EXPECT_EQ(of, (std::vector<int>{0, 2, 3, 4}));
+  ASSERT_EQ(kept.size(), 4u);
+  EXPECT_FALSE(kept[0].aim_only);
+  EXPECT_TRUE(kept[1].aim_only);
+  EXPECT_TRUE(kept[2].aim_only);
+  EXPECT_FALSE(kept[3].aim_only);
+}
+
 }  // namespace
 }  // namespace fcplan

@@ -27,6 +27,8 @@ struct Photo {
   double t_s = 0.0;
   Pose pose;
   int viewpoint = -1;  // row of viewpoints.csv, -1 for a photo between viewpoints
+  bool aim_only = false;  // a waypoint that aims the camera at this pose without taking a photo
+                          // (it gets the corner radius of a waypoint without a photo)
 };
 
 // When the trajectory passes each of `positions` (viewpoints in flight order): viewpoints are
@@ -35,6 +37,30 @@ struct Photo {
 // `tolerance_m` of it: the trajectory is then not the one planned through these viewpoints.
 std::vector<double> viewpoint_pass_times(const Trajectory& trajectory, const std::vector<Vec3>& positions,
                                          double tolerance_m = 0.01);
+
+// The photos the camera takes by itself. A photo at a waypoint (an anchor: each viewpoint's, the
+// first and the last, and any that no run reproduces) starts a run: `count` more photos, one every
+// `interval_s` after it (MAVLink IMAGE_START_CAPTURE with an interval and a count; WPML
+// multipleTiming), so that they need no waypoints of their own. A run holds the photos up to the
+// next anchor when their times are evenly spaced from the anchor (within `tolerance_s`), as the
+// photo stage spaces them between viewpoints (capture/photos.hpp), and when there are at least
+// two (a camera asked for one image takes it at once).
+struct PhotoRun {
+  int count = 0;           // photos after the anchor's own, before the next anchor
+  double interval_s = 0.0; // between consecutive photos of the run, the anchor's first
+};
+struct PhotoTriggers {
+  std::vector<int> anchors;    // indices into the photos, increasing
+  std::vector<PhotoRun> runs;  // per anchor: the run it starts
+  std::vector<int> aims;       // photos of runs that get an aim-only waypoint (increasing)
+  int triggered() const;       // photos in the runs
+  // The photos follow_trajectory keeps a waypoint at: the anchors, and the aims (aim_only), in
+  // time order; `photo_of` gets, for each, its index into `photos`.
+  std::vector<Photo> waypoint_photos(const std::vector<Photo>& photos, std::vector<int>& photo_of) const;
+};
+// `own_waypoint` (per photo, or empty) names photos that must be anchors too.
+PhotoTriggers photo_triggers(const std::vector<Photo>& photos, const std::vector<bool>& own_waypoint = {},
+                             double tolerance_s = 1e-3);
 
 struct FollowConfig {
   double tolerance_m = 0.2;            // the polyline and the trajectory stay this close to each other
@@ -62,6 +88,7 @@ struct FollowWaypoint {
   double ball_radius_m = 0.0;    // the clear ball's radius alone, before the legs' share (for a
                                  // controller with one radius for all, which fits it to short legs itself)
   int photo = -1;                // index into the photos, -1 when no photo is taken here
+  bool aim_only = false;         // that photo is aim_only: no photo is taken
 };
 
 struct FollowPath {
@@ -82,5 +109,12 @@ struct FollowPath {
 // controller does inside that ball is then as safe as the legs.
 FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Photo>& photos,
                              const LegClearance& clearance, const FollowConfig& config);
+
+// The photos of camera runs whose aim the flight cannot give them: a run's photo is taken between
+// two waypoints, and the camera turns evenly from one's pitch and heading to the next's, so a
+// photo whose own pitch or heading lies more than `tolerance_deg` off that even turn at its
+// instant needs a waypoint that aims there (PhotoTriggers::aims; increasing photo indices).
+std::vector<int> photos_off_the_even_turn(const FollowPath& path, const std::vector<Photo>& photos,
+                                           const PhotoTriggers& triggers, double tolerance_deg);
 
 }  // namespace fcplan::mission
