@@ -231,6 +231,19 @@ json plan_report(const ScenePlan& s, std::size_t points, const PlanSource& sourc
   return report;
 }
 
+namespace {
+
+// The viewer's samples of a trajectory, `shift_s` later (a sortie's take-off on the mission's timeline).
+std::vector<ViewData::Sample> view_samples(const TrajectoryResult& t, double shift_s) {
+  std::vector<ViewData::Sample> out;
+  out.reserve(t.samples.size());
+  for (const auto& st : t.samples)
+    out.push_back({st.t_s + shift_s, {st.position, st.pitch_rad, st.yaw_rad}, st.velocity.norm()});
+  return out;
+}
+
+}  // namespace
+
 PlanFolderResult write_plan_folder(const std::filesystem::path& out_dir, const SurfaceCloud& cloud,
                                    const ScenePlan& s, const PlanSource& source, const PlanFolderOptions& options) {
   const Plan& plan = s.plan;
@@ -264,11 +277,20 @@ PlanFolderResult write_plan_folder(const std::filesystem::path& out_dir, const S
     view.set_skeleton(sk);
     for (const auto& v : plan.viewpoints.viewpoints) view.viewpoints.push_back({v.pose, v.subspace, -1});
     view.path = plan.path().waypoints;
-    if (plan.trajectory)
-      for (const auto& st : plan.trajectory->samples)
-        view.trajectory.push_back({st.t_s, {st.position, st.pitch_rad, st.yaw_rad}, st.velocity.norm()});
+    if (plan.trajectory) view.trajectory = view_samples(*plan.trajectory, 0.0);
     if (plan.photos)
       for (const Photo& p : plan.photos->photos) view.photos.push_back({p.t_s, p.pose});
+    if (plan.sorties && !plan.trajectory) {  // several sorties, on the mission's timeline
+      for (std::size_t i = 0; i < plan.sorties->sorties.size(); ++i) {
+        const Sortie& so = plan.sorties->sorties[i];
+        view.sorties.push_back({static_cast<int>(i) + 1, so.drone + 1, so.start_s, so.duration_s(),
+                                view_samples(so.trajectory, so.start_s)});
+        if (so.photos)
+          for (const Photo& p : so.photos->photos) view.photos.push_back({p.t_s + so.start_s, p.pose});
+      }
+      std::stable_sort(view.photos.begin(), view.photos.end(),
+                       [](const TimedPose& a, const TimedPose& b) { return a.t_s < b.t_s; });
+    }
     view.report = report_figures(report);
     view.set_airspace(s.local_config.airspace, s.local_config.scene.start_m->z(), report);
     add_visibility(view, s.local_config);

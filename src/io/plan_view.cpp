@@ -1,5 +1,6 @@
 #include "fcplan/io/plan_view.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "fcplan/io/cloud_io.hpp"
 #include "fcplan/io/decomposition_file.hpp"
 #include "fcplan/io/plan_files.hpp"
+#include "fcplan/io/sortie_files.hpp"
 
 namespace fcplan::io {
 namespace fs = std::filesystem;
@@ -21,11 +23,21 @@ void add_visibility(ViewData& data, const PlannerConfig& config_in) {
   if (data.points.empty()) return;
   EvalStageConfig config(config_in);
   fit_eval_to_scene(config.eval, bounds_of(data.points));
-  if (!data.trajectory.empty()) {
+  const auto first_seen = [&](const std::vector<ViewData::Sample>& samples) {
     std::vector<TimedPose> poses;
-    poses.reserve(data.trajectory.size());
-    for (const auto& s : data.trajectory) poses.push_back({s.t_s, s.pose});
-    data.first_seen_s = eval::first_seen_times(data.points, poses, config);
+    poses.reserve(samples.size());
+    for (const auto& s : samples) poses.push_back({s.t_s, s.pose});
+    return eval::first_seen_times(data.points, poses, config);
+  };
+  if (!data.trajectory.empty()) data.first_seen_s = first_seen(data.trajectory);
+  // Sorties: each drone's camera shoots on its own clock, so each sortie is sampled on its own and
+  // a point counts as seen at the earliest of them.
+  for (const ViewData::Sortie& s : data.sorties) {
+    if (s.trajectory.empty()) continue;
+    const std::vector<double> seen = first_seen(s.trajectory);
+    if (data.first_seen_s.empty()) data.first_seen_s = seen;
+    else
+      for (std::size_t i = 0; i < seen.size(); ++i) data.first_seen_s[i] = std::min(data.first_seen_s[i], seen[i]);
   }
   if (data.viewpoints.empty() && data.photos.empty()) return;
   const eval::CoverageModel model(data.points, config.camera, *config.eval.voxel_m);
@@ -122,6 +134,53 @@ std::vector<int> subspaces_for(const std::vector<Vec3>& points, const Decomposit
   return out;
 }
 
+// sorties.json's field `key` of sortie entry `k`: a number at least `min` (an integer when asked).
+double sortie_field(const json& entry, std::size_t k, const char* key, double min, bool integer,
+                    const fs::path& file) {
+  const json* v = entry.is_object() && entry.contains(key) ? &entry[key] : nullptr;
+  const bool ok = v && (integer ? v->is_number_integer() : v->is_number()) && v->get<double>() >= min;
+  if (!ok)
+    throw InputError(file.string() + ": sorties[" + std::to_string(k) + "]." + key + " is " +
+                     (v ? "\"" + v->dump() + "\"" : std::string("missing")) + ", expected " +
+                     (integer ? "an integer" : "a number") + " of at least " + std::to_string(static_cast<int>(min)) +
+                     "; this is not the sorties.json `fcplan plan` writes: re-plan");
+  return v->get<double>();
+}
+
+// A plan of several sorties: each one's trajectory.csv (and photos.csv) from sorties/NN/, on the
+// mission's timeline (shifted by its start_s), into the local frame.
+void read_sorties(const fs::path& dir, const Vec3& offset, ViewData& d) {
+  const fs::path file = dir / "sorties.json";
+  const json sj = read_json(file);
+  if (!sj.is_object() || !sj.contains("sorties") || !sj["sorties"].is_array())
+    throw InputError(file.string() + ": no \"sorties\" list; this is not the sorties.json `fcplan plan` writes: re-plan");
+  const json& list = sj["sorties"];
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    ViewData::Sortie s;
+    s.id = static_cast<int>(sortie_field(list[k], k, "id", 1, true, file));
+    s.drone = static_cast<int>(sortie_field(list[k], k, "drone", 1, true, file));
+    s.start_s = sortie_field(list[k], k, "start_s", 0, false, file);
+    s.duration_s = sortie_field(list[k], k, "duration_s", 0, false, file);
+    const fs::path sub = dir / "sorties" / sortie_dir_name(s.id);
+    if (!fs::exists(sub / "trajectory.csv"))
+      throw InputError((sub / "trajectory.csv").string() + ": missing, but " + file.string() + " lists sortie " +
+                       std::to_string(s.id) + "; re-plan");
+    for (const auto& r : read_trajectory_csv((sub / "trajectory.csv").string())) {
+      Pose p = r.pose;
+      p.position -= offset;
+      s.trajectory.push_back({r.t_s + s.start_s, p, r.velocity_mps.norm()});
+    }
+    if (fs::exists(sub / "photos.csv"))
+      for (const PhotoRow& r : read_photos_csv((sub / "photos.csv").string())) {
+        Pose p = r.pose;
+        p.position -= offset;
+        d.photos.push_back({r.t_s + s.start_s, p});
+      }
+    d.sorties.push_back(std::move(s));
+  }
+  std::stable_sort(d.photos.begin(), d.photos.end(), [](const TimedPose& a, const TimedPose& b) { return a.t_s < b.t_s; });
+}
+
 }  // namespace
 
 PlanFolderView read_plan_view(const fs::path& dir, std::string cloud_path, const PlannerConfig& config) {
@@ -167,6 +226,8 @@ PlanFolderView read_plan_view(const fs::path& dir, std::string cloud_path, const
       p.position -= offset;
       d.trajectory.push_back({s.t_s, p, s.velocity_mps.norm()});
     }
+  } else if (fs::exists(dir / "sorties.json")) {
+    read_sorties(dir, offset, d);
   } else {
     missing("trajectory.csv");
   }
@@ -176,7 +237,7 @@ PlanFolderView read_plan_view(const fs::path& dir, std::string cloud_path, const
       p.position -= offset;
       d.photos.push_back({r.t_s, p});
     }
-  } else {
+  } else if (d.sorties.empty()) {  // a plan of sorties has them in sorties/NN/
     missing("photos.csv");
   }
   if (fs::exists(dir / "decomposition.json")) {

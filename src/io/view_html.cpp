@@ -72,6 +72,11 @@ void require_index(int i, std::size_t n, const char* field) {
           std::string(field) + " refers to index " + std::to_string(i) + " of " + std::to_string(n));
 }
 
+void require_rising(const std::vector<ViewData::Sample>& samples, const std::string& field) {
+  for (std::size_t i = 1; i < samples.size(); ++i)
+    require(samples[i].t_s >= samples[i - 1].t_s, field + " times must not decrease (sample " + std::to_string(i) + ")");
+}
+
 void validate(const ViewData& d) {
   require_per(d.point_subspace, d.points.size(), "point_subspace", "point");
   require_per(d.first_seen_s, d.points.size(), "first_seen_s", "point");
@@ -92,9 +97,15 @@ void validate(const ViewData& d) {
   for (int j : d.skeleton_joints) require_index(j, d.skeleton_vertices.size(), "skeleton_joints");
   for (const auto& w : d.path)
     if (w.viewpoint >= 0) require_index(w.viewpoint, d.viewpoints.size(), "path viewpoint");
-  for (std::size_t i = 1; i < d.trajectory.size(); ++i)
-    require(d.trajectory[i].t_s >= d.trajectory[i - 1].t_s,
-            "trajectory times must not decrease (sample " + std::to_string(i) + ")");
+  require_rising(d.trajectory, "trajectory");
+  require(d.sorties.empty() || d.trajectory.empty(), "a plan of sorties has no whole-plan trajectory; give one or the other");
+  for (const ViewData::Sortie& s : d.sorties) {
+    const std::string name = "sortie " + std::to_string(s.id);
+    require(s.id >= 1 && s.drone >= 1, name + ": id and drone count from 1 (drone " + std::to_string(s.drone) + ")");
+    require(std::isfinite(s.start_s) && s.start_s >= 0.0 && std::isfinite(s.duration_s) && s.duration_s >= 0.0,
+            name + ": start_s and duration_s must be finite and >= 0");
+    require_rising(s.trajectory, name + " trajectory");
+  }
 }
 
 json cloud_json(const ViewData& d) {
@@ -156,9 +167,9 @@ json path_json(const ViewData& d) {
   return {{"positions", pos.to_json()}, {"viewpoint", vp.to_json()}};
 }
 
-json trajectory_json(const ViewData& d) {
+json trajectory_json(const std::vector<ViewData::Sample>& samples) {
   Packed t("f32"), pos("f32"), pitch("f32"), yaw("f32"), speed("f32");
-  for (const auto& s : d.trajectory) {
+  for (const auto& s : samples) {
     t.add_f32(s.t_s);
     pos.add_vec(s.pose.position);
     pitch.add_f32(s.pose.pitch_rad);
@@ -167,6 +178,14 @@ json trajectory_json(const ViewData& d) {
   }
   return {{"t_s", t.to_json()}, {"positions", pos.to_json()}, {"pitch", pitch.to_json()},
           {"yaw", yaw.to_json()}, {"speed_mps", speed.to_json()}};
+}
+
+json sorties_json(const ViewData& d) {
+  json out = json::array();
+  for (const ViewData::Sortie& s : d.sorties)
+    out.push_back({{"id", s.id}, {"drone", s.drone}, {"start_s", s.start_s}, {"duration_s", s.duration_s},
+                   {"trajectory", trajectory_json(s.trajectory)}});
+  return out;
 }
 
 json photos_json(const ViewData& d) {
@@ -285,8 +304,9 @@ std::string view_html(const ViewData& data) {
       {"skeleton", skeleton_json(data)},
       {"viewpoints", viewpoints_json(data)},
       {"path", path_json(data)},
-      {"trajectory", trajectory_json(data)},
+      {"trajectory", trajectory_json(data.trajectory)},
   };
+  if (!data.sorties.empty()) j["sorties"] = sorties_json(data);
   if (!data.reconstruction.empty()) j["reconstruction"] = reconstruction_json(data);
   if (!data.photos.empty()) j["photos"] = photos_json(data);
   if (!data.airspace_edges.empty() || !data.airspace_only_points.empty()) j["airspace"] = airspace_json(data);

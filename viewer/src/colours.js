@@ -14,6 +14,14 @@ export function subspaceColour(i) {
   return `hsl(${hue.toFixed(1)}, 72%, ${i % 2 ? 62 : 54}%)`;
 }
 
+// A sortie's trajectory and drone (a plan of several sorties): saturated colours that stand out
+// from the subspaces' softer ones; past them the hue walks by the golden angle.
+const SORTIES = ['#00e5ff', '#ff3df2', '#fff23d', '#7cff3d', '#ff8a00', '#9d8cff', '#ff5c5c', '#3dffc5'];
+export function sortieColour(i) {
+  if (i < SORTIES.length) return SORTIES[i];
+  return `hsl(${((i * 137.508) % 360).toFixed(1)}, 100%, 60%)`;
+}
+
 export const SEEN = '#3ecf8e';
 // Photos that see a point: none (red), one, two, three or more (green: what photogrammetry needs).
 export const PHOTO_VIEWS = ['#ff4d4f', '#f97316', '#facc15', '#3ecf8e'];

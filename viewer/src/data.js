@@ -47,6 +47,13 @@ export function readPlanData(doc = document) {
   const rec = d.reconstruction || {};
   const air = d.airspace || {};
   const ph = d.photos || {};
+  const trajectory = (t) => ({
+    t: t.t_s || EMPTY_F32,
+    positions: t.positions || EMPTY_F32,
+    pitch: t.pitch || EMPTY_F32,
+    yaw: t.yaw || EMPTY_F32,
+    speed: t.speed_mps || EMPTY_F32,
+  });
   return {
     title: d.title || 'fcplan plan',
     subtitle: d.subtitle || '',
@@ -74,12 +81,11 @@ export function readPlanData(doc = document) {
     path: { positions: path.positions || EMPTY_F32, viewpoint: path.viewpoint || EMPTY_I32 },
     reconstruction: { positions: rec.positions || EMPTY_F32, error: rec.error_m || null },
     photos: { t: ph.t_s || EMPTY_F32, positions: ph.positions || EMPTY_F32 },  // the photo schedule
-    trajectory: {
-      t: tr.t_s || EMPTY_F32,
-      positions: tr.positions || EMPTY_F32,
-      pitch: tr.pitch || EMPTY_F32,
-      yaw: tr.yaw || EMPTY_F32,
-      speed: tr.speed_mps || EMPTY_F32,
-    },
+    trajectory: trajectory(tr),
+    // A plan of several sorties: each with its trajectory, times on the mission's timeline (from the
+    // first take-off); empty for a single flight.
+    sorties: (d.sorties || []).map((s) => ({
+      id: s.id, drone: s.drone, start: s.start_s, duration: s.duration_s, trajectory: trajectory(s.trajectory || {}),
+    })),
   };
 }

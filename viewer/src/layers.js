@@ -334,15 +334,17 @@ export function makePath(path, dash) {
   return group;
 }
 
-export function makeTrajectory(tr, vmax) {
+// Coloured by speed, or in one colour (`colour`, CSS) for one sortie of several.
+export function makeTrajectory(tr, vmax, colour = null) {
   const group = new THREE.Group();
   const n = tr.positions.length / 3;
   if (n < 2) return { object: group, setProgress() {} };
   const col = new Float32Array(3 * n);
   const c = new THREE.Color();
+  const solid = colour ? new THREE.Color(colour) : null;
   for (let i = 0; i < n; i++) {
-    const [r, g, b] = C.speedRgb(vmax > 0 ? tr.speed[i] / vmax : 0);
-    c.setRGB(r, g, b, THREE.SRGBColorSpace);
+    if (solid) c.copy(solid);
+    else c.setRGB(...C.speedRgb(vmax > 0 ? tr.speed[i] / vmax : 0), THREE.SRGBColorSpace);
     col[3 * i] = c.r; col[3 * i + 1] = c.g; col[3 * i + 2] = c.b;
   }
   const geo = new LineGeometry();
@@ -368,7 +370,7 @@ export function makeTrajectory(tr, vmax) {
 }
 
 // The drone: a dot and its camera's frustum out to the camera's range, posed by setPose.
-export function makeDrone(camera, dotRadius) {
+export function makeDrone(camera, dotRadius, colour = '#ffd23f') {
   const group = new THREE.Group();
   const tanH = Math.tan((camera.hfov_deg * Math.PI) / 360), tanV = Math.tan((camera.vfov_deg * Math.PI) / 360);
   const r = camera.max_range_m;
@@ -387,7 +389,7 @@ export function makeDrone(camera, dotRadius) {
   faceGeo.setAttribute('position', new THREE.Float32BufferAttribute(faces, 3));
   group.add(new THREE.Mesh(faceGeo, new THREE.MeshBasicMaterial({
     color: C.DRONE, transparent: true, opacity: 0.09, side: THREE.DoubleSide, depthWrite: false })));
-  const body = new THREE.Mesh(new THREE.SphereGeometry(dotRadius, 20, 14), new THREE.MeshBasicMaterial({ color: '#ffd23f' }));
+  const body = new THREE.Mesh(new THREE.SphereGeometry(dotRadius, 20, 14), new THREE.MeshBasicMaterial({ color: colour }));
   group.add(body);
   return {
     object: group,

@@ -6,7 +6,7 @@ import * as C from './colours.js';
 import { readPlanData } from './data.js';
 import * as L from './layers.js';
 import * as P from './panel.js';
-import { Flight } from './timeline.js';
+import { Fleet, Flight } from './timeline.js';
 
 const $ = (id) => document.getElementById(id);
 const RATES = [1, 2, 5, 10, 20, 50, 100, 200];
@@ -28,6 +28,7 @@ function sceneBounds(d) {
   add(d.viewpoints.poses, 5);
   add(d.path.positions, 3);
   add(d.trajectory.positions, 3);
+  for (const so of d.sorties) add(so.trajectory.positions, 3);
   if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, -1), new THREE.Vector3(1, 1, 1));
   return box;
 }
@@ -74,7 +75,10 @@ function start() {
   const sphere = bounds.getBoundingSphere(new THREE.Sphere());
   const diag = 2 * sphere.radius;
   const nPoints = data.cloud.positions.length / 3;
-  const vmax = maxOf(data.trajectory.speed, 0);
+  // A plan of several sorties draws each one's trajectory and drone in its own colour on one timeline.
+  const fleet = data.sorties.length > 0;
+  const tracks = fleet ? data.sorties.map((so) => so.trajectory) : [data.trajectory];
+  const vmax = Math.max(0, ...tracks.map((tr) => maxOf(tr.speed, 0)));
   const subspaces = Math.max(maxOf(data.cloud.subspace || [], -1), maxOf(data.viewpoints.subspace, -1)) + 1;
 
   // ---- layers ----
@@ -83,18 +87,27 @@ function start() {
   const frustumDepth = Math.max(0.2, Math.min(0.3 * data.camera.max_range_m, 0.03 * diag));
   const viewpoints = L.makeViewpoints(data.viewpoints, data.camera, frustumDepth);
   const path = L.makePath(data.path, diag / 150);
-  const trajectory = L.makeTrajectory(data.trajectory, vmax);
-  const drone = L.makeDrone(data.camera, Math.max(0.15, diag / 110));
+  const droneRadius = Math.max(0.15, diag / 110);
+  const colourOf = (i) => (fleet ? C.sortieColour(i) : undefined);
+  const trajectories = tracks.map((tr, i) => L.makeTrajectory(tr, vmax, colourOf(i) ?? null));
+  const drones = tracks.map((tr, i) => L.makeDrone(data.camera, droneRadius, colourOf(i)));
+  const trajectoryGroup = new THREE.Group(), droneGroup = new THREE.Group();
+  for (const t of trajectories) trajectoryGroup.add(t.object);
+  for (const d of drones) droneGroup.add(d.object);
   const reconstruction = L.makeReconstruction(data.reconstruction);
   const airspace = L.makeAirspace(data.airspace);
   const objects = {
-    cloud: cloud.object, skeleton, viewpoints: viewpoints.object, path, trajectory: trajectory.object,
-    drone: drone.object, reconstruction, airspace,
+    cloud: cloud.object, skeleton, viewpoints: viewpoints.object, path, trajectory: trajectoryGroup,
+    drone: droneGroup, reconstruction, airspace,
   };
   for (const o of Object.values(objects)) scene.add(o);
   scene.add(viewpoints.highlight);
 
-  const flight = new Flight(data.trajectory, data.cloud.firstSeen, nPoints);
+  const flight = fleet ? new Fleet(data.sorties, data.cloud.firstSeen, nPoints)
+    : new Flight(data.trajectory, data.cloud.firstSeen, nPoints);
+  // Per track, its pose at time t (null while that drone is on the ground) and its own flight.
+  const posesAt = (t) => (fleet ? flight.posesAt(t) : [flight.poseAt(t)]);
+  const flights = fleet ? flight.flights : [flight];
   performance.mark('fcplan:scene');
   const state = { t: flight.end, playing: false, rate: 1, mode: 'subspace', hovered: -1, frames: 0,
     viewpointCount: viewpoints.count };
@@ -181,9 +194,12 @@ function start() {
     state.t = Math.min(flight.end, Math.max(flight.start, t));
     const active = state.t < flight.end;
     cloud.setTime(state.t, active && flight.known);
-    const pose = flight.poseAt(state.t);
-    if (pose) drone.setPose(pose);
-    trajectory.setProgress(active && pose ? pose.segment : null);
+    posesAt(state.t).forEach((pose, i) => {
+      drones[i].object.visible = !!pose;
+      if (pose) drones[i].setPose(pose);
+      const waiting = state.t < flights[i].start;  // a sortie not yet taken off: all of it still to fly
+      trajectories[i].setProgress(active ? (waiting ? 0 : pose ? pose.segment : null) : null);
+    });
     if (!fromScrub && flight.duration > 0) scrub.value = String(Math.round((1000 * (state.t - flight.start)) / flight.duration));
     $('clock').textContent = `${P.fmt(state.t - flight.start, 1)} / ${P.fmt(flight.duration, 1)} s`;
     const cov = flight.coverageAt(state.t);
@@ -213,9 +229,10 @@ function start() {
 
   // ---- the panel ----
   P.fillFigures(data.report, {
-    pathLength: flight.count > 1 ? polylineLength(data.trajectory.positions) : undefined,
+    pathLength: flight.count > 1 ? tracks.reduce((s, tr) => s + polylineLength(tr.positions), 0) : undefined,
     flightTime: flight.count > 1 ? flight.duration : undefined,
     points: nPoints, subspaces: subspaces || undefined, viewpoints: viewpoints.count,
+    sorties: fleet ? data.sorties : undefined,
   });
   P.fillTimings(data.report);
   const subspaceKey = `linear-gradient(to right, ${[0, 1, 2, 3].map(C.subspaceColour).join(', ')})`;
@@ -224,8 +241,10 @@ function start() {
     { id: 'skeleton', name: 'Skeleton', count: data.skeleton.vertices.length / 3, key: '#ffffff' },
     { id: 'viewpoints', name: 'Viewpoints', count: viewpoints.count, key: subspaceKey },
     { id: 'path', name: 'Coverage path', count: data.path.positions.length / 3, key: C.PATH },
-    { id: 'trajectory', name: 'Trajectory', count: flight.count, key: C.rampCss() },
-    { id: 'drone', name: 'Drone camera', count: flight.count > 0 ? 1 : 0, countText: '', key: '#ffd23f' },
+    { id: 'trajectory', name: fleet ? 'Sorties' : 'Trajectory', count: flight.count,
+      key: fleet ? `linear-gradient(to right, ${data.sorties.map((so, i) => C.sortieColour(i)).join(', ')})` : C.rampCss() },
+    { id: 'drone', name: fleet ? 'Drone cameras' : 'Drone camera', count: flight.count > 0 ? tracks.length : 0,
+      countText: fleet ? undefined : '', key: '#ffd23f' },
   ];
   // Shown only for a page made with `fcplan view --recon`.
   if (data.reconstruction.positions.length > 0)
@@ -249,6 +268,7 @@ function start() {
   const legend = () => P.fillLegend({
     mode: state.mode, subspaces, vmax, hasSkeleton: data.skeleton.joints.length > 0, hasTimeline: flight.known,
     hasPath: data.path.positions.length > 0, hasTrajectory: flight.count > 1,
+    sorties: data.sorties.map((so, i) => ({ ...so, colour: C.sortieColour(i) })),
     hasForbidden: data.cloud.airspaceOnly.length > 0, photos: data.photos.t.length,
     hasPhotoViews: !!data.cloud.photoViews,
   });
@@ -316,11 +336,14 @@ function start() {
 
   // Clicking a viewpoint puts the timeline where the drone comes nearest to it.
   function timeAtViewpoint(i) {
-    const p = data.trajectory.positions, v = data.viewpoints.poses;
+    const v = data.viewpoints.poses;
     let best = Infinity, t = flight.start;
-    for (let k = 0; k < flight.count; k++) {
-      const d = (p[3 * k] - v[5 * i]) ** 2 + (p[3 * k + 1] - v[5 * i + 1]) ** 2 + (p[3 * k + 2] - v[5 * i + 2]) ** 2;
-      if (d < best) { best = d; t = data.trajectory.t[k]; }
+    for (const tr of tracks) {
+      const p = tr.positions;
+      for (let k = 0; k < tr.t.length; k++) {
+        const d = (p[3 * k] - v[5 * i]) ** 2 + (p[3 * k + 1] - v[5 * i + 1]) ** 2 + (p[3 * k + 2] - v[5 * i + 2]) ** 2;
+        if (d < best) { best = d; t = tr.t[k]; }
+      }
     }
     return t;
   }
@@ -353,6 +376,7 @@ function start() {
     setLayer, setMode, play, pause, seek: (t) => setTime(t, false), frameAll, viewpointScreen,
     coverage: () => flight.coverageAt(state.t),
     dronePose: () => flight.poseAt(state.t),
+    dronePoses: () => posesAt(state.t),  // per sortie (one for a single flight); null on the ground
     viewpointPose: (i) => Array.from(data.viewpoints.poses.subarray(5 * i, 5 * i + 5)),
     flight: { start: flight.start, end: flight.end },
     idle: () => new Promise((res) => { idleWaiters.push(res); requestRender(); }),

@@ -40,6 +40,14 @@ export function fillFigures(report, fallback) {
     ['Viewpoints', fmt(c.viewpoints ?? fallback.viewpoints, 0)],
   ];
   if (num(m.unsafe_samples) && m.unsafe_samples > 0) rows.push(['Unsafe samples', fmt(m.unsafe_samples, 0)]);
+  // A plan of several sorties: how many, the sum of their flights and when the last drone lands.
+  if (fallback.sorties) {
+    const so = fallback.sorties;
+    const total = so.reduce((t, x) => t + x.duration, 0);
+    const makespan = Math.max(...so.map((x) => x.start + x.duration));
+    rows.splice(3, 1, ['Sorties', fmt(so.length, 0), true], ['Total flight', fmt(total, 1, 's'), true],
+      ['Makespan', fmt(makespan, 1, 's'), true]);
+  }
   // `fcplan export`'s estimate of the mission as flown, beside the trajectory's flight time.
   const names = { qgc: 'QGC', wpml: 'DJI', kml: 'KML' };
   let at = 4;  // after the flight time
@@ -93,7 +101,7 @@ function swatch(colour) {
 }
 
 export function fillLegend({ mode, subspaces, vmax, hasSkeleton, hasTimeline, hasPath, hasTrajectory, hasForbidden,
-  photos = 0, hasPhotoViews = false }) {
+  photos = 0, hasPhotoViews = false, sorties = [] }) {
   const box = $('legend');
   box.replaceChildren();
   if (mode === 'photos' && hasPhotoViews) {
@@ -125,7 +133,15 @@ export function fillLegend({ mode, subspaces, vmax, hasSkeleton, hasTimeline, ha
     box.append(el('div', { class: 'row' }, el('span', { class: 'sw', style: 'background:#ffb02e;border-radius:50%' }),
       'pass-through point'));
   }
-  if (hasTrajectory) {
+  if (sorties.length > 0) {
+    // Each sortie's colour, its drone, and when it flies on the timeline.
+    box.append(el('div', { class: 'sub' }, `Sorties (${sorties.length})`));
+    for (const so of sorties) {
+      box.append(el('div', { class: 'row sortie', 'data-sortie': String(so.id) }, swatch(so.colour),
+        `sortie ${String(so.id).padStart(2, '0')} \u00b7 drone ${so.drone} \u00b7 ${fmt(so.duration, 1, 's')}` +
+        ` from ${fmt(so.start, 1, 's')}`));
+    }
+  } else if (hasTrajectory) {
     box.append(el('div', { class: 'sub' }, 'Trajectory speed'));
     box.append(el('div', { class: 'ramp', style: `background:${C.rampCss()}` }));
     box.append(el('div', { class: 'ramp-labels' }, el('span', {}, '0'), el('span', {}, fmt(vmax / 2, 1)),

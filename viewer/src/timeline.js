@@ -13,25 +13,30 @@ function wrapAngle(a) {
   return a - 2 * Math.PI * Math.floor((a + Math.PI) / (2 * Math.PI));
 }
 
-export class Flight {
-  // `firstSeen` per cloud point (+inf = never, null = unknown).
-  constructor(trajectory, firstSeen, pointCount) {
-    this.tr = trajectory;
-    this.count = trajectory.t.length;
-    this.start = this.count ? trajectory.t[0] : 0;
-    this.end = this.count ? trajectory.t[this.count - 1] : 0;
+// Percent of the cloud seen by time t; `firstSeen` per cloud point (+inf = never, null = unknown).
+class Coverage {
+  constructor(firstSeen, pointCount) {
     this.pointCount = pointCount;
     this.known = !!firstSeen && pointCount > 0;
     this.seenTimes = this.known ? Float32Array.from(firstSeen.filter(Number.isFinite)).sort() : new Float32Array(0);
   }
 
-  get duration() { return this.end - this.start; }
-
-  // Percent of the cloud seen by the poses up to time t.
   coverageAt(t) {
     if (!this.known) return null;
     return (100 * upperBound(this.seenTimes, t)) / this.pointCount;
   }
+}
+
+export class Flight extends Coverage {
+  constructor(trajectory, firstSeen, pointCount) {
+    super(firstSeen, pointCount);
+    this.tr = trajectory;
+    this.count = trajectory.t.length;
+    this.start = this.count ? trajectory.t[0] : 0;
+    this.end = this.count ? trajectory.t[this.count - 1] : 0;
+  }
+
+  get duration() { return this.end - this.start; }
 
   // The pose at time t, linear between samples (yaw the short way round).
   poseAt(t) {
@@ -49,5 +54,30 @@ export class Flight {
       speed: lerp(tr.speed[k - 1], tr.speed[k]),
       segment: k - 1 + (f >= 1 ? 1 : 0),  // trajectory segments completed by time t
     };
+  }
+}
+
+// Several sorties on one timeline, from the first take-off to the last landing: each drone is in
+// the air from its sortie's first sample to its last.
+export class Fleet extends Coverage {
+  constructor(sorties, firstSeen, pointCount) {
+    super(firstSeen, pointCount);
+    this.flights = sorties.map((s) => new Flight(s.trajectory, null, 0));
+    const flown = this.flights.filter((f) => f.count > 0);
+    this.count = flown.reduce((n, f) => n + f.count, 0);
+    this.start = flown.length ? Math.min(...flown.map((f) => f.start)) : 0;
+    this.end = flown.length ? Math.max(...flown.map((f) => f.end)) : 0;
+  }
+
+  get duration() { return this.end - this.start; }
+
+  // Per sortie, its pose at time t, or null while it is on the ground.
+  posesAt(t) {
+    return this.flights.map((f) => (f.count > 0 && t >= f.start && t <= f.end ? f.poseAt(t) : null));
+  }
+
+  // The first sortie in the air at time t (the page's handle reports one pose).
+  poseAt(t) {
+    return this.posesAt(t).find((p) => p !== null) ?? null;
   }
 }

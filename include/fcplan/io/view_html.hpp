@@ -55,6 +55,18 @@ struct ViewData {
   };
   std::vector<Sample> trajectory;
 
+  // A plan of several sorties (issue 22; `trajectory` then empty): each sortie's trajectory on the
+  // mission's one timeline, its samples' times counted from the first take-off (its own times plus
+  // start_s), so that drones in the air at once fly together. Empty for a single flight.
+  struct Sortie {
+    int id = 0;     // sorties.json's id (1-based): the folder sorties/NN
+    int drone = 0;  // 1-based, as sorties.json gives it
+    double start_s = 0.0;
+    double duration_s = 0.0;
+    std::vector<Sample> trajectory;
+  };
+  std::vector<Sortie> sorties;
+
   // The photo schedule (photos.csv, local frame), marked on the timeline, and per cloud point how
   // many of the photos see it (eval::photo_views: the coverage metric's frustum, range and
   // occlusion), for the cloud's "photos" colouring. Either may be empty when unknown.
