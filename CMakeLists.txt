@@ -87,10 +87,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # `#pragma omp simd` only (no OpenMP runtime): lets a few exact integer-valued sums vectorise.
   target_compile_options(fcplan_stages PRIVATE -fopenmp-simd)
 endif()
-fcplan_layer(pipeline DIRS pipeline PUBLIC fcplan_stages)
 # Flying the plan (issue 26): the trajectory as a mission's waypoints, their clearance, the vehicle
-# model that times a mission; the exporters in fcplan::io build on it.
+# model that times a mission; the exporters in fcplan::io build on it, and the sorties (issue 22)
+# hold each one's mission within the battery.
 fcplan_layer(mission DIRS mission PUBLIC fcplan_stages)
+fcplan_layer(pipeline DIRS pipeline PUBLIC fcplan_stages fcplan_mission)
 
 # fcplan::fcplan: the whole library without I/O (plan_scene and everything below it).
 add_library(fcplan INTERFACE)

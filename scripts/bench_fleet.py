@@ -2,8 +2,10 @@
 """The sorties and fleet benchmark (issue 22): MBS with a 300 s battery budget and Pipe with three
 drones, each beside the same scene's single flight, several runs each. The targets are checked here
 from the plan folders' own files, independently of the planner's figures: every sortie's
-trajectory.csv within the budget and within 0.5 m of home at both ends, and the drones' separation
-on their trajectory.csv rows (0.1 s apart) placed at each sortie's start_s.
+trajectory.csv within the budget and within 0.5 m of home at both ends, the drones' separation
+on their trajectory.csv rows (0.1 s apart) placed at each sortie's start_s, and, with a budget,
+every sortie's mission as `fcplan export` writes it (its mission_check_NN.json estimate) within
+the budget too.
 
 Usage: scripts/bench_fleet.py [--build build] [--runs 3]
 Writes the "sorties and fleets" section of docs/benchmark.md. Only the Python standard library."""
@@ -83,6 +85,25 @@ def check_folder(out, budget):
             "one_flight_closed_s": sj["one_flight_s"], "waits_s": sj["waits_s"], "resplits": sj["resplits"]}
 
 
+ORIGIN = "47.3977,8.5456,488"
+
+
+def export_missions(cli, out):
+    """`fcplan export` of every sortie (its defaults: follow mode, QGroundControl and DJI WPML), and
+    each one's longest estimated flight of the formats, take-off and landing included."""
+    cmd = [cli, "-q", "export", out, "--origin", ORIGIN, "--format", "qgc,wpml"]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise SystemExit(f"bench_fleet: {' '.join(cmd)} failed ({p.returncode}): {p.stderr.strip()[-400:]}")
+    with open(os.path.join(out, "sorties.json")) as f:
+        ids = [s["id"] for s in json.load(f)["sorties"]]
+    missions = []
+    for i in ids:
+        with open(os.path.join(out, f"mission_check_{i:02d}.json")) as f:
+            missions.append(max(e["estimated_flight_s"] for e in json.load(f)["exports"]))
+    return missions
+
+
 def compute_ms(r):
     """Reading to the last flight planned: the path, the trajectory with its checks, the photos, and
     the sorties (with several, the single flight's trajectory is not in the plan; the split reports its time)."""
@@ -113,7 +134,10 @@ def main():
             shutil.rmtree(out, ignore_errors=True)
             out = os.path.join(tmp, "split")
             r, wall = plan(cli, case, case["set"], out)
-            split.append((r, wall, check_folder(out, case["budget"])))
+            checked = check_folder(out, case["budget"])
+            if case["budget"]:  # the missions are deterministic: exported once
+                checked["missions_s"] = export_missions(cli, out) if i == 0 else split[0][2]["missions_s"]
+            split.append((r, wall, checked))
             shutil.rmtree(out, ignore_errors=True)
         med = lambda xs: statistics.median(xs)
         one_exec = med([r["metrics"]["execution_time_s"] for r, _ in one])
@@ -132,6 +156,7 @@ def main():
             "wall_ratio": med([w for _, w, _ in split]) / med([w for _, w in one]),
             "compute_ratio": med([compute_ms(r) for r, _, _ in split]) / med([compute_ms(r) for r, _ in one]),
             "one_wall_ms": med([w for _, w in one]), "wall_ms": med([w for _, w, _ in split]),
+            "missions_s": c[0].get("missions_s"), "swap_s": split[0][0]["sorties"]["swap_s"],
         })
     shutil.rmtree(tmp, ignore_errors=True)
 
@@ -143,8 +168,10 @@ def main():
           "time, its first and last rows' distance from its home in sorties.json), and the separation of the drones "
           "at their trajectory.csv rows placed at each sortie's start_s. The single flight is the preset's (MBS's and "
           "Pipe's are open: planning.return_home false); `closed` is the single flight home again that the sorties "
-          "are cut from. Timings on a machine shared with other builds are noisy; the ratios come from interleaved "
-          "runs.", "",
+          "are cut from. The makespan counts mission.swap_s on the ground between one drone's sorties. `missions` "
+          f"are `fcplan export DIR --origin {ORIGIN}`'s estimates of each sortie's mission (follow mode, the longest "
+          "of QGroundControl and DJI WPML, take-off and landing included), read from its mission_check_NN.json. "
+          "Timings on a machine shared with other builds are noisy; the ratios come from interleaved runs.", "",
           "| case | sorties | longest sortie | ends from home | min separation | union coverage (single) | "
           "total flight (x single) | makespan (x single) | lower bound (gap) | waits | compute ms (x single) | "
           "wall ms (x single) |",
@@ -164,7 +191,9 @@ def main():
         single, b = r["one_exec_s"], r["case"]["budget"]
         checks = []
         if b:
-            checks += [(f"every sortie <= {b:.0f} s", r["longest_s"] <= b), ("ends within 0.5 m of home", r["worst_end_m"] <= 0.5),
+            checks += [(f"every sortie <= {b:.0f} s", r["longest_s"] <= b),
+                       (f"every exported mission <= {b:.0f} s", max(r["missions_s"]) <= b),
+                       ("ends within 0.5 m of home", r["worst_end_m"] <= 0.5),
                        ("total flight <= 1.25x single", r["total_s"] <= 1.25 * single)]
         else:
             checks += [("makespan <= 0.40x single", r["makespan_s"] <= 0.40 * single),
@@ -172,6 +201,14 @@ def main():
         checks += [("union coverage >= single - 0.3", r["cov"] >= r["one_cov"] - 0.3),
                    ("compute <= 2x single (noisy)", r["compute_ratio"] <= 2.0)]
         md.append(f"- {r['case']['name']}: " + "; ".join(f"{n} {'met' if ok else 'NOT met'}" for n, ok in checks))
+    for r in results:
+        if r["missions_s"]:
+            single = r["one_exec_s"]
+            md += ["", f"{r['case']['name']}: the sorties' missions as exported: " +
+                   " / ".join(f"{m:.1f} s" for m in r["missions_s"]) +
+                   f" (longest {max(r['missions_s']):.1f} s; together {sum(r['missions_s']):.1f} s, "
+                   f"{sum(r['missions_s']) / single:.2f}x the single flight's trajectory); mission.swap_s = "
+                   f"{r['swap_s']:.0f} s between sorties."]
     md += ["", "The flight times, coverage, separation and sortie counts are deterministic (the same in every run); "
            "only the milliseconds and their ratios vary with the machine's load."]
     md += ["", "Single flights: " + "; ".join(

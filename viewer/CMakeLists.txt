@@ -10,7 +10,8 @@ set(out ${CMAKE_CURRENT_BINARY_DIR}/test)
 # size of the Pipe scene) for the time to open.
 add_test(NAME viewer.fixture COMMAND fcplan_view_fixture ${out}/tower.html)
 add_test(NAME viewer.fixture_large COMMAND fcplan_view_fixture ${out}/tower-large.html --spacing 0.07)
-set_tests_properties(viewer.fixture viewer.fixture_large PROPERTIES FIXTURES_SETUP viewer_html)
+add_test(NAME viewer.fixture_sorties COMMAND fcplan_view_fixture ${out}/tower-sorties.html --sorties)
+set_tests_properties(viewer.fixture viewer.fixture_large viewer.fixture_sorties PROPERTIES FIXTURES_SETUP viewer_html)
 
 # A real plan: the Pipe scene of the shared benchmark data with its preset, through `fcplan plan`
 # (view.html with everything a plan folder holds). Missing ../shared data skips this test and the
@@ -29,6 +30,11 @@ if(FCPLAN_BUILD_VIEWER)
     COMMAND ${FCPLAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/test/run.mjs ${out}/tower.html
             --large ${out}/tower-large.html --shots ${out}/shots)
   set_tests_properties(viewer.browser PROPERTIES FIXTURES_REQUIRED viewer_html TIMEOUT 300)
+  # A plan of two sorties on one timeline (issue 22).
+  add_test(NAME viewer.browser_sorties
+    COMMAND ${FCPLAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/test/sorties.mjs ${out}/tower-sorties.html)
+  set_tests_properties(viewer.browser_sorties PROPERTIES FIXTURES_REQUIRED viewer_html TIMEOUT 300
+                       RESOURCE_LOCK viewer_browser)
   # The same checks on the Pipe plan, and the README's picture of it, 420 s into its 788 s flight
   # (docs/pipe-view.png is a copy of pipe.png; docs/viewer.md says how to regenerate it).
   if(FCPLAN_BUILD_APPS)

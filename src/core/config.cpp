@@ -410,6 +410,7 @@ void MissionConfig::validate(std::vector<std::string>& problems) const {
   c.non_negative("flight_budget_s", flight_budget_s);
   c.at_least("drones", drones, 1);
   c.positive("separation_m", separation_m);
+  c.non_negative("swap_s", swap_s);
   if (home_m && !home_m->allFinite()) problems.push_back("mission.home_m must be three finite numbers");
   for (const auto& h : homes_m)
     if (!Vec3(h[0], h[1], h[2]).allFinite()) problems.push_back("mission.homes_m must hold finite numbers only");

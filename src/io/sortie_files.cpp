@@ -44,9 +44,10 @@ json sorties_json(const SortiePlan& sp, const PlannerConfig& config, const Local
                     {"drone", s.drone + 1},
                     {"start_s", s.start_s},
                     {"duration_s", s.duration_s()},
+                    {"mission_estimate_s", s.mission_s > 0.0 ? json(s.mission_s) : json(nullptr)},
                     {"viewpoints", s.viewpoints.size()},
                     {"length_m", s.trajectory.length_m},
-                    {"battery_share", budget > 0.0 ? json(s.duration_s() / budget) : json(nullptr)},
+                    {"battery_share", budget > 0.0 ? json(s.battery_s() / budget) : json(nullptr)},
                     {"violations", s.trajectory.violations}});
   }
   json homes = json::array();
@@ -66,9 +67,11 @@ json sorties_json(const SortiePlan& sp, const PlannerConfig& config, const Local
           {"drones", sp.homes_m.size()},
           {"homes_m", homes},
           {"separation_m", config.mission.separation_m},
+          {"swap_s", config.mission.swap_s},
           {"min_separation_m", apart ? json(sp.min_separation_m) : json(nullptr)},
           {"min_separation_t_s", apart ? json(sp.min_separation_t_s) : json(nullptr)},
           {"waits_s", sp.waits_s},
+          {"recalibrations", sp.recalibrations},
           {"resplits", sp.resplits}};
 }
 

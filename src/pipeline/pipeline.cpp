@@ -85,7 +85,10 @@ Plan run_pipeline(const SurfaceCloud& cloud, const PlannerConfig& config, const 
     repair_for_views(plan, cloud, flight, done);
   if (config.mission.split()) {
     plan.sorties = plan_sorties(plan, cloud.points, flight);
-    if (plan.sorties->sorties.size() > 1) plan.trajectory.reset();
+    if (plan.sorties->sorties.size() > 1) {  // each sortie has its own trajectory and photos
+      plan.trajectory.reset();
+      plan.photos.reset();
+    }
     done(PipelineStage::kSorties);
   }
   return plan;

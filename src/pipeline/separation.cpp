@@ -37,7 +37,7 @@ long first_conflict(const Placed& flight, long start, const std::vector<Placed>&
 }  // namespace
 
 DroneSchedule separate_drones(const std::vector<const Trajectory*>& flights, const std::vector<int>& drone_of,
-                              double separation_m) {
+                              double separation_m, double swap_s) {
   DroneSchedule out;
   out.start_s.assign(flights.size(), 0.0);
   std::vector<Placed> placed;
@@ -77,7 +77,8 @@ DroneSchedule separate_drones(const std::vector<const Trajectory*>& flights, con
     out.start_s[pick] = static_cast<double>(start) * kSeparationDt;
     const double end_s = out.start_s[pick] + flights[pick]->duration_s();
     out.makespan_s = std::max(out.makespan_s, end_s);
-    free_at[static_cast<std::size_t>(f.drone)] = static_cast<long>(std::ceil(end_s / kSeparationDt - 1e-9));
+    // The drone's next take-off: after its battery swap on the ground.
+    free_at[static_cast<std::size_t>(f.drone)] = static_cast<long>(std::ceil((end_s + swap_s) / kSeparationDt - 1e-9));
     f.start = start;
     placed.push_back(std::move(f));
     is_placed[pick] = 1;

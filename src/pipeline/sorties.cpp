@@ -11,7 +11,9 @@
 #include <sstream>
 
 #include "fcplan/core/error.hpp"
+#include "fcplan/geometry/kdtree.hpp"
 #include "fcplan/geometry/sparse_occupancy.hpp"
+#include "fcplan/mission/follow_estimate.hpp"
 #include "fcplan/pipeline/pipeline.hpp"
 #include "fcplan/planning/leg_cache.hpp"
 #include "fcplan/planning/safe_space.hpp"
@@ -23,6 +25,9 @@ using Clock = std::chrono::steady_clock;
 
 // Rounds of splitting a sortie again whose checked flight exceeded the budget.
 constexpr int kResplitRounds = 8;
+// Rounds of the whole split again with the cap the flown sorties call for, before single sorties are
+// split again: the missions run 10-20 % over the trajectories the split estimates.
+constexpr int kRecalibrations = 2;
 // Caps tried for the makespan of several drones, between the longest round trip and the budget.
 constexpr int kCapSteps = 60;
 
@@ -156,14 +161,16 @@ std::vector<Piece> split(const SplitModel& m, int first, int last, double cap_s)
 
 // Longest first, each to the drone that is free first (LPT); one home: any drone. With one home
 // per drone a piece keeps the drone it was estimated for. Returns the estimated makespan.
-double assign(std::vector<Piece>& pieces, int drones, bool one_home, const std::vector<double>& duration_s) {
+// A drone's next piece starts `swap_s` after its landing.
+double assign(std::vector<Piece>& pieces, int drones, bool one_home, const std::vector<double>& duration_s,
+              double swap_s) {
   std::vector<double> busy(static_cast<std::size_t>(drones), 0.0);
   std::vector<std::size_t> order(pieces.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return duration_s[a] > duration_s[b]; });
   for (const std::size_t i : order) {
     if (one_home) pieces[i].drone = static_cast<int>(std::min_element(busy.begin(), busy.end()) - busy.begin());
-    busy[pieces[i].drone] += duration_s[i];
+    busy[pieces[i].drone] += (busy[pieces[i].drone] > 0.0 ? swap_s : 0.0) + duration_s[i];
   }
   return *std::max_element(busy.begin(), busy.end());
 }
@@ -182,23 +189,23 @@ struct Split {
   }
 };
 
-Split scored(std::vector<Piece> pieces, int drones, bool one_home) {
+Split scored(std::vector<Piece> pieces, int drones, bool one_home, double swap_s) {
   Split s;
   const std::vector<double> e = estimates_of(pieces);
-  s.makespan_s = assign(pieces, drones, one_home, e);
+  s.makespan_s = assign(pieces, drones, one_home, e, swap_s);
   for (double x : e) s.total_s += x;
   s.pieces = std::move(pieces);
   return s;
 }
 
-// The split of one rotation: under the budget for one drone; for several, the cap whose split has
-// the shortest estimated makespan (then the smallest total).
-Split split_rotation(const SplitModel& model, const PlannerConfig& config, bool one_home) {
+// The split of one rotation: under the budget (`budget_s` of estimated time, 0 = none) for one
+// drone; for several, the cap whose split has the shortest estimated makespan (then the smallest total).
+Split split_rotation(const SplitModel& model, const PlannerConfig& config, bool one_home, double budget_s) {
   const SplitModel& m = model;
-  const double budget = config.mission.flight_budget_s;
+  const double budget = budget_s;
   const int drones = config.mission.drones;
   if (drones == 1) {
-    Split s = scored(split(m, 0, m.size(), budget), 1, one_home);
+    Split s = scored(split(m, 0, m.size(), budget), 1, one_home, 0.0);
     s.makespan_s = 0.0;  // one drone: the total alone
     return s;
   }
@@ -224,9 +231,9 @@ Split split_rotation(const SplitModel& model, const PlannerConfig& config, bool 
   for (int k = 0; k <= kCapSteps; ++k) {
     const double cap = lo * std::pow(hi / lo, static_cast<double>(k) / kCapSteps);
     std::vector<Piece> pieces = split(m, 0, m.size(), cap);
-    assign(pieces, drones, one_home, estimates_of(pieces));
+    assign(pieces, drones, one_home, estimates_of(pieces), config.mission.swap_s);
     merge_on_drones(pieces);
-    Split s = scored(std::move(pieces), drones, one_home);
+    Split s = scored(std::move(pieces), drones, one_home, config.mission.swap_s);
     if (s.better_than(best)) best = std::move(s);
   }
   return best;
@@ -234,13 +241,13 @@ Split split_rotation(const SplitModel& model, const PlannerConfig& config, bool 
 
 // The best split over the rotations that begin at a subspace boundary of the closed single flight
 // (and the flight's own first viewpoint); `model` becomes the rotation chosen.
-std::vector<Piece> first_split(SplitModel& model, const PlannerConfig& config, bool one_home) {
+std::vector<Piece> first_split(SplitModel& model, const PlannerConfig& config, bool one_home, double budget_s) {
   Split best;
   SplitModel chosen;
   for (int r = 0; r < model.size(); ++r) {
     if (r > 0 && model.subspace[r] == model.subspace[r - 1]) continue;
     SplitModel m = rotated(model, r);
-    Split s = split_rotation(m, config, one_home);
+    Split s = split_rotation(m, config, one_home, budget_s);
     if (s.better_than(best)) {
       best = std::move(s);
       chosen = std::move(m);
@@ -253,7 +260,8 @@ std::vector<Piece> first_split(SplitModel& model, const PlannerConfig& config, b
 // The piece flown: planned again from its drone's home to home over its viewpoints, optimised,
 // checked, photographed.
 Sortie fly(const Piece& piece, const SplitModel& model, const Plan& plan, const std::vector<Vec3>& homes,
-           const std::vector<Vec3>& cloud, const SparseOccupancy& surface, const PlannerConfig& config) {
+           const std::vector<Vec3>& cloud, const SparseOccupancy& surface, const MissionModel* mission,
+           const PlannerConfig& config) {
   std::vector<Viewpoint> subset;
   for (int i = piece.first; i < piece.last; ++i) subset.push_back(plan.viewpoints.viewpoints[model.order[i]]);
   PlanningStageConfig pc(config);
@@ -271,10 +279,49 @@ Sortie fly(const Piece& piece, const SplitModel& model, const Plan& plan, const 
   tc.scene.start_m = homes[piece.drone];
   s.trajectory = optimise_trajectory(s.planning.path, plan.viewpoints.map.inflated, cloud, tc);
   s.photos = schedule_photos(timed_flight(s.trajectory, s.planning.path), surface, CaptureStageConfig(config));
+  if (mission) s.mission_s = mission->flight_s(s.trajectory, s.photos);
   return s;
 }
 
 }  // namespace
+
+struct MissionModel::Impl {
+  KdTree tree;
+  SafeSpace space;
+  mission::LegClearance legs;
+  mission::FollowConfig follow;
+  mission::TakeoffModel takeoff;
+  mission::VehicleLimits limits;
+
+  Impl(const std::vector<Vec3>& cloud, const VoxelMap& map, const PlannerConfig& config)
+      : tree(cloud),
+        space(map),
+        legs(&tree, &space, config.scene.drone_radius_m,
+             config.scene.ground() ? *config.scene.ground_z_m + config.scene.drone_radius_m
+                                   : -std::numeric_limits<double>::infinity()) {
+    follow.max_speed_mps = config.limits.v_max_mps;  // the export's defaults otherwise
+    if (config.scene.ground()) takeoff.ground_z_m = config.scene.ground_z_m;
+    limits.v_max_mps = config.limits.v_max_mps;
+    limits.a_max_mps2 = config.limits.a_max_mps2;
+    limits.j_max_mps3 = config.limits.j_max_mps3;
+    limits.yaw_rate_max_radps = config.limits.yaw_rate_max_radps;
+    limits.pitch_rate_max_radps = config.limits.pitch_rate_max_radps;
+    limits.vertical_speed_mps = config.limits.v_max_mps;
+  }
+};
+
+MissionModel::MissionModel(const std::vector<Vec3>& cloud, const VoxelMap& map, const PlannerConfig& config)
+    : impl_(std::make_unique<Impl>(cloud, map, config)) {}
+MissionModel::~MissionModel() = default;
+
+double MissionModel::flight_s(const TrajectoryResult& trajectory, const std::optional<PhotoSchedule>& photos) const {
+  std::vector<mission::Photo> shots;
+  if (photos)
+    for (const Photo& p : photos->photos)
+      shots.push_back({std::min(p.t_s, trajectory.trajectory.duration_s()), p.pose, p.viewpoint});
+  const mission::FollowPath path = mission::follow_trajectory(trajectory.trajectory, shots, impl_->legs, impl_->follow);
+  return mission::estimate_follow_flight(path, impl_->takeoff, impl_->limits).total_s();
+}
 
 void check_homes(const VoxelMap& map, const PlannerConfig& config, const Vec3& input_offset_m) {
   std::vector<std::pair<Vec3, std::string>> homes;
@@ -351,9 +398,19 @@ SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const 
   const double budget = config.mission.flight_budget_s;
   const int drones = config.mission.drones;
   const bool one_home = config.mission.homes_m.empty();
+  // With a budget, each sortie's mission as exported must fit it, not only its trajectory.
+  std::optional<MissionModel> mission;
+  if (budget > 0.0) mission.emplace(cloud, plan.viewpoints.map, config);
+  double one_mission_s = 0.0;
+  bool one_flight = fits_one_flight(out.one_flight_s, config);
+  if (one_flight) {
+    one_mission_s = mission->flight_s(*plan.trajectory, plan.photos);
+    one_flight = one_mission_s <= budget;
+  }
 
-  if (fits_one_flight(out.one_flight_s, config)) {  // the single flight is the one sortie
+  if (one_flight) {  // the single flight is the one sortie
     Sortie s;
+    s.mission_s = one_mission_s;
     s.planning = plan.planning;
     s.trajectory = *plan.trajectory;
     s.photos = plan.photos;
@@ -361,23 +418,47 @@ SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const 
       if (w.viewpoint >= 0) s.viewpoints.push_back(w.viewpoint);
     out.sorties.push_back(std::move(s));
   } else {
-    SplitModel model = split_model(plan, out.homes_m, config);
+    const SplitModel unrotated = split_model(plan, out.homes_m, config);
     out.model_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     const SparseOccupancy surface = SparseOccupancy::of_points(cloud, *config.scene.map_resolution_m);
-    std::vector<Piece> pieces = first_split(model, config, one_home);
-    std::vector<Sortie> flown(pieces.size());
-    std::vector<char> done(pieces.size(), 0);
-    for (int round = 0;; ++round) {
+    SplitModel model;
+    std::vector<Piece> pieces;
+    std::vector<Sortie> flown;
+    std::vector<char> done;
+    const auto fly_pending = [&] {
       tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t i) {
-        if (!done[i]) flown[i] = fly(pieces[i], model, plan, out.homes_m, cloud, surface, config);
+        if (!done[i]) flown[i] = fly(pieces[i], model, plan, out.homes_m, cloud, surface, mission ? &*mission : nullptr, config);
       });
       std::fill(done.begin(), done.end(), 1);
+    };
+    // The split estimates trajectory time; what is flown takes longer by a share that depends on
+    // the sortie (its corners, photos, take-off and landing). While some sortie overruns, the whole
+    // split again with its estimates held to the budget shrunk by the largest share seen, so that
+    // the cuts can move (splitting single sorties in two would add a round trip home each).
+    double cap = budget;
+    for (int round = 0;; ++round) {
+      model = unrotated;
+      pieces = first_split(model, config, one_home, cap);
+      flown.assign(pieces.size(), Sortie{});
+      done.assign(pieces.size(), 0);
+      fly_pending();
+      double share = 1.0;
+      for (std::size_t i = 0; i < pieces.size(); ++i)
+        share = std::max(share, flown[i].battery_s() / std::max(pieces[i].estimate_s, 1e-9));
+      bool over = false;
+      for (const Sortie& s : flown) over |= budget > 0.0 && s.battery_s() > budget;
+      if (!over || round == kRecalibrations) break;
+      cap = std::min(cap * 0.99, budget / share * 0.99);
+      ++out.recalibrations;
+    }
+    for (int round = 0;; ++round) {
+      fly_pending();
       std::vector<Piece> next_pieces;
       std::vector<Sortie> next_flown;
       std::vector<char> next_done;
       bool changed = false;
       for (std::size_t i = 0; i < pieces.size(); ++i) {
-        const double d = flown[i].duration_s();
+        const double d = flown[i].battery_s();
         if (budget <= 0.0 || d <= budget) {
           next_pieces.push_back(pieces[i]);
           next_flown.push_back(std::move(flown[i]));
@@ -388,8 +469,9 @@ SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const 
           std::ostringstream m;
           m << std::fixed << std::setprecision(1) << "mission.flight_budget_s = " << budget
             << " s: the sortie over " << pieces[i].last - pieces[i].first << " viewpoint(s) from viewpoint "
-            << model.order[pieces[i].first] << " needs " << d
-            << " s when flown; raise mission.flight_budget_s";
+            << model.order[pieces[i].first] << " needs " << d << " s when flown (its trajectory "
+            << flown[i].duration_s() << " s, its exported mission " << flown[i].mission_s
+            << " s); raise mission.flight_budget_s";
           throw PlanningError(m.str());
         }
         // Tighter by the share the flight overran, on this piece's viewpoints only.
@@ -410,7 +492,7 @@ SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const 
     }
     std::vector<double> durations;
     for (const Sortie& s : flown) durations.push_back(s.duration_s());
-    assign(pieces, drones, one_home, durations);
+    assign(pieces, drones, one_home, durations, config.mission.swap_s);
     // By drone, then in the single flight's order: a crew flies each drone's list in turn.
     std::vector<std::size_t> order(pieces.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -430,7 +512,8 @@ SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const 
     drone_of.push_back(s.drone);
     out.total_flight_s += s.duration_s();
   }
-  const DroneSchedule schedule = separate_drones(flights, drone_of, config.mission.separation_m);
+  const DroneSchedule schedule =
+      separate_drones(flights, drone_of, config.mission.separation_m, config.mission.swap_s);
   for (std::size_t i = 0; i < out.sorties.size(); ++i) out.sorties[i].start_s = schedule.start_s[i];
   out.makespan_s = schedule.makespan_s;
   out.min_separation_m = schedule.min_separation_m;

@@ -44,7 +44,15 @@ TEST(MissionSortiesCli, ExportsOneMissionPerSortieInOrder) {
   for (std::size_t k = 1; k <= n; ++k) {
     const auto file = out / ("mission_" + io::sortie_dir_name(static_cast<int>(k)) + ".plan");
     ASSERT_TRUE(std::filesystem::exists(file)) << file;
-    EXPECT_TRUE(std::filesystem::exists(out / ("mission_check_" + io::sortie_dir_name(static_cast<int>(k)) + ".json")));
+    const auto check_file = out / ("mission_check_" + io::sortie_dir_name(static_cast<int>(k)) + ".json");
+    ASSERT_TRUE(std::filesystem::exists(check_file));
+    // The planner held this mission within the budget: the export's own estimate agrees with it.
+    const auto check = read_json(check_file);
+    const double exported_s = check["exports"].at(0)["estimated_flight_s"].get<double>();
+    const double planned_s = sorties["sorties"][k - 1]["mission_estimate_s"].get<double>();
+    EXPECT_NEAR(exported_s, planned_s, 0.01 * planned_s) << check_file;
+    EXPECT_LE(exported_s, 40.0) << check_file;
+    EXPECT_EQ(r.err.find("over mission.flight_budget_s"), std::string::npos) << r.err;
     const auto plan = read_json(file);
     EXPECT_TRUE(test::validate_qgc_plan(plan).empty()) << file;
     const auto& items = plan["mission"]["items"];

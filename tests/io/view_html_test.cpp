@@ -21,6 +21,7 @@ using json = nlohmann::json;
 using test::data_of;
 using test::floats;
 using test::ints;
+using test::kOpen;
 
 io::ViewData small_plan() {
   io::ViewData d;

@@ -45,7 +45,11 @@ void expect_sorties_fit(const ScenePlan& s, const std::vector<Vec3>& cloud, doub
   std::multiset<int> visited;
   for (const Sortie& so : sp.sorties) {
     const Trajectory& t = so.trajectory.trajectory;
-    if (budget_s > 0.0) EXPECT_LE(t.duration_s(), budget_s);
+    if (budget_s > 0.0) {
+      EXPECT_LE(t.duration_s(), budget_s);
+      EXPECT_GT(so.mission_s, t.duration_s());  // the take-off and landing at least
+      EXPECT_LE(so.mission_s, budget_s);        // the mission as exported fits the battery too
+    }
     const Vec3 home = sp.homes_m[so.drone];
     EXPECT_LT((t.sample(0.0).position - home).norm(), 0.5);
     EXPECT_LT((t.sample(t.duration_s()).position - home).norm(), 0.5);
@@ -63,7 +67,11 @@ TEST(Sorties, ABudgetTheSingleFlightFitsGivesThatFlightAsTheOneSortie) {
   const PlannerConfig today = closed_config(scene.start_m);
   const ScenePlan one = plan_scene(cloud_of(scene.points), today, quick());
   PlannerConfig budget = today;
-  budget.mission.flight_budget_s = one.plan.trajectory->execution_time_s + 1.0;
+  // The budget holds the single flight's mission as exported, which takes longer than its trajectory.
+  budget.mission.flight_budget_s = 10.0 * one.plan.trajectory->execution_time_s;
+  const double mission_s = plan_scene(cloud_of(scene.points), budget, quick()).plan.sorties->sorties.at(0).mission_s;
+  EXPECT_GT(mission_s, one.plan.trajectory->execution_time_s + 1.0);
+  budget.mission.flight_budget_s = mission_s + 1.0;
   const ScenePlan s = plan_scene(cloud_of(scene.points), budget, quick());
   ASSERT_TRUE(s.plan.sorties);
   ASSERT_EQ(s.plan.sorties->sorties.size(), 1u);
@@ -80,6 +88,15 @@ TEST(Sorties, ABudgetTheSingleFlightFitsGivesThatFlightAsTheOneSortie) {
   EXPECT_EQ(only.start_s, 0.0);
   EXPECT_DOUBLE_EQ(s.plan.sorties->total_flight_s, one.plan.trajectory->execution_time_s);
   EXPECT_EQ(s.plan.sorties->lower_bound_sorties, 1);
+  EXPECT_DOUBLE_EQ(only.mission_s, mission_s);
+
+  // A budget the trajectory fits but its mission does not: sorties whose missions fit.
+  budget.mission.flight_budget_s = one.plan.trajectory->execution_time_s + 1.0;
+  const ScenePlan split = plan_scene(cloud_of(scene.points), budget, quick());
+  EXPECT_GE(split.plan.sorties->sorties.size(), 2u);
+  EXPECT_FALSE(split.plan.trajectory);
+  EXPECT_FALSE(split.plan.photos);  // each sortie has its own
+  expect_sorties_fit(split, scene.points, budget.mission.flight_budget_s);
 }
 
 TEST(Sorties, ATighterBudgetGivesSortiesThatEachFitFromHomeToHome) {
@@ -100,12 +117,25 @@ TEST(Sorties, ATighterBudgetGivesSortiesThatEachFitFromHomeToHome) {
   double total = 0.0, start = 0.0;
   for (const Sortie& so : sp.sorties) {
     EXPECT_EQ(so.drone, 0);
-    EXPECT_GE(so.start_s, start - 1e-9);  // one drone flies them one after another
-    start = so.start_s + so.duration_s();
+    // One drone flies them one after another, a battery swap on the ground between two.
+    EXPECT_NEAR(so.start_s, start, kSeparationDt + 1e-9);
+    start = so.start_s + so.duration_s() + budget.mission.swap_s;
     total += so.duration_s();
   }
   EXPECT_DOUBLE_EQ(sp.total_flight_s, total);
+  EXPECT_NEAR(sp.makespan_s, start - budget.mission.swap_s, 1e-9);  // the last landing, swaps included
   EXPECT_GT(sp.total_flight_s, single);  // each sortie adds its legs home
+}
+
+TEST(Sorties, ANegativeSwapTimeIsRefusedByName) {
+  PlannerConfig config = test::paper_config();
+  config.mission.swap_s = -30.0;
+  try {
+    config.validate();
+    FAIL() << "mission.swap_s = -30 was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("mission.swap_s"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Sorties, ABudgetBelowTheFarthestRoundTripIsRefusedBeforePlanning) {
@@ -183,6 +213,10 @@ TEST(Separation, TwoCrossingDronesAreKeptApart) {
   const Trajectory north = straight(Vec3(0, -20, 5), Vec3(0, 20, 5), 20.0);
   const DroneSchedule together = separate_drones({&east, &north}, {0, 0}, 5.0);  // one drone: one after the other
   EXPECT_DOUBLE_EQ(together.start_s[1], 20.0);
+  const DroneSchedule swapped = separate_drones({&east, &north}, {0, 0}, 5.0, 45.0);  // and a 45 s battery swap
+  EXPECT_DOUBLE_EQ(swapped.start_s[1], 65.0);
+  EXPECT_DOUBLE_EQ(swapped.makespan_s, 85.0);
+  EXPECT_DOUBLE_EQ(swapped.waits_s, 0.0);  // a swap is not a wait for separation
   const DroneSchedule apart = separate_drones({&east, &north}, {0, 1}, 5.0);
   EXPECT_EQ(apart.start_s[0], 0.0);
   EXPECT_GT(apart.start_s[1], 0.0);

@@ -5,7 +5,11 @@
 // speed profile, and the first-seen times come from the shared visibility model (geometry/visibility.hpp)
 // at the coverage metric's 1 s poses.
 //
-//   fcplan_view_fixture OUT.html [--spacing M]
+// With --sorties, the same flight as a plan of two sorties (issue 22): its first half flown by
+// drone 1 from 0 s, its second half by drone 2 from 5 s, so that both are in the air together; no
+// photos, and the first-seen times from io::add_visibility over both.
+//
+//   fcplan_view_fixture OUT.html [--spacing M] [--sorties]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +23,7 @@
 #include "fcplan/core/camera.hpp"
 #include "fcplan/geometry/kdtree.hpp"
 #include "fcplan/geometry/visibility.hpp"
+#include "fcplan/io/plan_view.hpp"
 #include "fcplan/io/view_html.hpp"
 #include "fcplan/scenes/synthetic.hpp"
 
@@ -177,12 +182,15 @@ void add_leg(const KdTree& tree, const Pose& from, const Waypoint& to, double cl
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s OUT.html [--spacing M]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s OUT.html [--spacing M] [--sorties]\n", argv[0]);
     return 2;
   }
   scenes::SceneOptions options;
-  for (int i = 2; i + 1 < argc; i += 2)
-    if (std::string(argv[i]) == "--spacing") options.spacing_m = std::atof(argv[i + 1]);
+  bool sorties = false;
+  for (int i = 2; i < argc; ++i) {
+    if (std::string(argv[i]) == "--spacing" && i + 1 < argc) options.spacing_m = std::atof(argv[++i]);
+    if (std::string(argv[i]) == "--sorties") sorties = true;
+  }
   const auto t_start = Clock::now();
   const scenes::SyntheticScene scene = scenes::tower(options);
   const double H = 1.5 * options.length_m, arm_z = 0.8 * H, arm_len = 0.6 * options.length_m;
@@ -277,6 +285,21 @@ int main(int argc, char** argv) {
         {"path_length_m", length}, {"execution_time_s", d.trajectory.back().t_s}, {"min_clearance_m", clearance},
         {"unsafe_samples", 0}}},
   };
+  if (sorties) {
+    const std::size_t mid = d.trajectory.size() / 2;
+    const double shift = 5.0 - d.trajectory[mid].t_s;
+    io::ViewData::Sortie first{1, 1, 0.0, d.trajectory[mid].t_s, {d.trajectory.begin(), d.trajectory.begin() + mid + 1}};
+    io::ViewData::Sortie second{2, 2, 5.0, d.trajectory.back().t_s - d.trajectory[mid].t_s,
+                                {d.trajectory.begin() + mid, d.trajectory.end()}};
+    for (auto& s : second.trajectory) s.t_s += shift;
+    d.sorties = {first, second};
+    d.trajectory.clear();
+    d.photos.clear();
+    d.photo_views.clear();
+    d.first_seen_s.clear();
+    io::add_visibility(d, config);
+    d.report["metrics"].erase("trajectory_coverage");
+  }
   const std::filesystem::path out(argv[1]);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
   try {

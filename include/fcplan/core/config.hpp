@@ -316,11 +316,12 @@ struct MissionConfig {
   std::optional<Vec3> home_m;         // where every sortie starts and ends; unset: scene.start_m
   std::vector<std::array<double, 3>> homes_m;  // one home per drone (overrides home_m); empty: home_m for all
   double separation_m = 5.0;          // drones in the air at once keep this far apart at every sample
+  double swap_s = 120.0;              // on the ground between one drone's consecutive sorties (battery swap)
 
   bool split() const { return flight_budget_s > 0.0 || drones > 1; }
   template <class V> void visit(V&& v) {
     v("flight_budget_s", flight_budget_s); v("drones", drones); v("home_m", home_m); v("homes_m", homes_m);
-    v("separation_m", separation_m);
+    v("separation_m", separation_m); v("swap_s", swap_s);
   }
   void validate(std::vector<std::string>& problems) const;
 };
