@@ -28,6 +28,15 @@ constexpr int kResplitRounds = 8;
 // Rounds of the whole split again with the cap the flown sorties call for, before single sorties are
 // split again: the missions run 10-20 % over the trajectories the split estimates.
 constexpr int kRecalibrations = 2;
+// The first split's cap: the budget shrunk by the single flight's own share of mission over
+// trajectory, and by this much more (sorties differ from one another).
+constexpr double kPriorMargin = 0.97;
+// `fcplan export` rebuilds the map in the input frame, so its mission estimate differs from the
+// planner's a little (MBS, B = 300 s: 262 against 264 s); a mission is held to the budget less this share.
+constexpr double kMissionMargin = 0.01;
+
+// What a sortie asks of the battery: its trajectory, or its mission with the export's margin.
+double need_s(const Sortie& s) { return std::max(s.duration_s(), s.mission_s / (1.0 - kMissionMargin)); }
 // Caps tried for the makespan of several drones, between the longest round trip and the budget.
 constexpr int kCapSteps = 60;
 
@@ -405,7 +414,7 @@ SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const 
   bool one_flight = fits_one_flight(out.one_flight_s, config);
   if (one_flight) {
     one_mission_s = mission->flight_s(*plan.trajectory, plan.photos);
-    one_flight = one_mission_s <= budget;
+    one_flight = one_mission_s <= budget * (1.0 - kMissionMargin);
   }
 
   if (one_flight) {  // the single flight is the one sortie
@@ -431,24 +440,34 @@ SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const 
       });
       std::fill(done.begin(), done.end(), 1);
     };
-    // The split estimates trajectory time; what is flown takes longer by a share that depends on
-    // the sortie (its corners, photos, take-off and landing). While some sortie overruns, the whole
-    // split again with its estimates held to the budget shrunk by the largest share seen, so that
-    // the cuts can move (splitting single sorties in two would add a round trip home each).
+    // The split estimates trajectory time; the mission flown takes longer by a share that depends
+    // on the sortie (its corners, photos, take-off and landing). The first split holds its
+    // estimates to the budget shrunk by the single flight's own share; while some sortie still
+    // overruns, the whole split again with the cap its overrun calls for, so that the cuts can
+    // move (splitting single sorties in two would add a round trip home each).
     double cap = budget;
+    if (mission) {  // the single flight's photos as a sortie takes them, when it has none
+      const std::optional<PhotoSchedule> photos =
+          plan.photos ? plan.photos
+                      : schedule_photos(timed_flight(*plan.trajectory, plan.planning.path), surface, CaptureStageConfig(config));
+      const double single_mission_s = one_mission_s > 0.0 ? one_mission_s : mission->flight_s(*plan.trajectory, photos);
+      cap = budget * std::min(1.0, out.one_flight_s / single_mission_s) * kPriorMargin;
+    }
     for (int round = 0;; ++round) {
       model = unrotated;
       pieces = first_split(model, config, one_home, cap);
       flown.assign(pieces.size(), Sortie{});
       done.assign(pieces.size(), 0);
       fly_pending();
-      double share = 1.0;
+      // The cap that would have held each sortie over the budget to it, were its flight in
+      // proportion to its estimate (a short sortie's take-off and landing weigh more: only the
+      // sorties over the budget decide).
+      double next_cap = cap;
       for (std::size_t i = 0; i < pieces.size(); ++i)
-        share = std::max(share, flown[i].battery_s() / std::max(pieces[i].estimate_s, 1e-9));
-      bool over = false;
-      for (const Sortie& s : flown) over |= budget > 0.0 && s.battery_s() > budget;
-      if (!over || round == kRecalibrations) break;
-      cap = std::min(cap * 0.99, budget / share * 0.99);
+        if (budget > 0.0 && need_s(flown[i]) > budget)
+          next_cap = std::min(next_cap, pieces[i].estimate_s * budget / need_s(flown[i]));
+      if (next_cap == cap || round == kRecalibrations) break;
+      cap = std::min(next_cap, cap) * 0.99;
       ++out.recalibrations;
     }
     for (int round = 0;; ++round) {
@@ -458,7 +477,7 @@ SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const 
       std::vector<char> next_done;
       bool changed = false;
       for (std::size_t i = 0; i < pieces.size(); ++i) {
-        const double d = flown[i].battery_s();
+        const double d = need_s(flown[i]);
         if (budget <= 0.0 || d <= budget) {
           next_pieces.push_back(pieces[i]);
           next_flown.push_back(std::move(flown[i]));

@@ -29,7 +29,7 @@ TEST(MissionSortiesCli, ExportsOneMissionPerSortieInOrder) {
   std::filesystem::remove_all(out);
   const auto planned = test::run_cli("plan " + cloud.string() + " --out " + out.string() +
                                      " --no-view --set scene.start_m=[11.5,0,0] --set scene.has_ground=false"
-                                     " --set trajectory.max_iterations=40 --set mission.flight_budget_s=40");
+                                     " --set trajectory.max_iterations=40 --set mission.flight_budget_s=90");
   ASSERT_EQ(planned.exit_code, 0) << planned.output;
   const auto sorties = read_json(out / "sorties.json");
   const std::size_t n = sorties["sorties"].size();
@@ -51,7 +51,7 @@ TEST(MissionSortiesCli, ExportsOneMissionPerSortieInOrder) {
     const double exported_s = check["exports"].at(0)["estimated_flight_s"].get<double>();
     const double planned_s = sorties["sorties"][k - 1]["mission_estimate_s"].get<double>();
     EXPECT_NEAR(exported_s, planned_s, 0.01 * planned_s) << check_file;
-    EXPECT_LE(exported_s, 40.0) << check_file;
+    EXPECT_LE(exported_s, 90.0) << check_file;
     EXPECT_EQ(r.err.find("over mission.flight_budget_s"), std::string::npos) << r.err;
     const auto plan = read_json(file);
     EXPECT_TRUE(test::validate_qgc_plan(plan).empty()) << file;

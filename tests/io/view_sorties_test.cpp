@@ -194,7 +194,7 @@ TEST(ViewSorties, PlanAndViewShowEverySortie) {
   std::filesystem::remove_all(out);
   const auto planned = test::run_cli("plan " + cloud.string() + " --out " + out.string() +
                                      " --set scene.start_m=[11.5,0,0] --set scene.has_ground=false"
-                                     " --set trajectory.max_iterations=40 --set mission.flight_budget_s=40");
+                                     " --set trajectory.max_iterations=40 --set mission.flight_budget_s=90");
   ASSERT_EQ(planned.exit_code, 0) << planned.output;
   std::ifstream in(out / "sorties.json");
   const json sj = json::parse(in);

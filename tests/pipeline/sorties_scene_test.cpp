@@ -1,6 +1,6 @@
-// Sorties on a benchmark scene (issue 22): on Christ with a 60 s budget the split's estimates are
-// optimistic for some sorties, whose checked flights then exceed the budget; those are split again
-// until every sortie's checked flight fits.
+// Sorties on a benchmark scene (issue 22): on Christ with a 90 s budget the split's estimates are
+// optimistic for some sorties, whose missions as exported then exceed the budget; the split is made
+// again until every sortie's checked flight and mission fit.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -17,17 +17,20 @@ TEST(SortiesScene, ASortieOverTheBudgetWhenFlownIsSplitAgainUntilAllFit) {
   if (!test::require_shared("scenes/christ_full.pcd")) return;
   PlannerConfig config;
   io::apply_config_file(config, (test::source_dir() / "configs" / "christ.yaml").string());
-  config.mission.flight_budget_s = 60.0;
+  // Christ's missions as exported take 1.2 to 2.5 times their trajectories (the shortest sorties
+  // the most): at 90 s the first split's sorties overrun, and the split is made again until all fit.
+  config.mission.flight_budget_s = 90.0;
   const auto input = io::read_cloud((test::shared_dir() / "scenes" / "christ_full.pcd").string());
   SceneOptions o;
   o.evaluate = false;
   const ScenePlan s = plan_scene(input.cloud, config, o);
   ASSERT_TRUE(s.plan.sorties);
   const SortiePlan& sp = *s.plan.sorties;
-  EXPECT_GE(sp.resplits, 1);  // the path this test is for
+  EXPECT_GE(sp.recalibrations + sp.resplits, 1);  // the path this test is for
   std::set<int> visited;
   for (const Sortie& so : sp.sorties) {
-    EXPECT_LE(so.duration_s(), 60.0);
+    EXPECT_LE(so.duration_s(), 90.0);
+    EXPECT_LE(so.mission_s, 90.0);
     EXPECT_TRUE(so.trajectory.violations.empty());
     for (int v : so.viewpoints) EXPECT_TRUE(visited.insert(v).second) << "viewpoint " << v << " flown twice";
   }

@@ -107,12 +107,14 @@ TEST(Sorties, ATighterBudgetGivesSortiesThatEachFitFromHomeToHome) {
   const ScenePlan one = plan_scene(cloud_of(scene.points), today, quick());
   const double single = one.plan.trajectory->execution_time_s;
   PlannerConfig budget = today;
-  budget.mission.flight_budget_s = 0.45 * single;
+  // Its missions as exported take half as long again (a photo waypoint every second, the take-off
+  // and landing): 0.7 of the single flight's trajectory asks for more than the bound of 2 sorties.
+  budget.mission.flight_budget_s = 0.7 * single;
   const ScenePlan s = plan_scene(cloud_of(scene.points), budget, quick());
   expect_sorties_fit(s, scene.points, budget.mission.flight_budget_s);
   const SortiePlan& sp = *s.plan.sorties;
   EXPECT_GE(static_cast<int>(sp.sorties.size()), 3);
-  EXPECT_EQ(sp.lower_bound_sorties, 3);
+  EXPECT_EQ(sp.lower_bound_sorties, 2);
   EXPECT_FALSE(s.plan.trajectory);  // several sorties: no whole-plan trajectory
   double total = 0.0, start = 0.0;
   for (const Sortie& so : sp.sorties) {
