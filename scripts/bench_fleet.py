@@ -89,17 +89,20 @@ ORIGIN = "47.3977,8.5456,488"
 
 
 def export_missions(cli, out):
-    """`fcplan export` of every sortie (its defaults: follow mode, QGroundControl and DJI WPML), and
-    each one's longest estimated flight of the formats, take-off and landing included."""
+    """`fcplan export` of every sortie, or of the single flight (its defaults: follow mode,
+    QGroundControl and DJI WPML), and each one's longest estimated flight of the formats, take-off
+    and landing included."""
     cmd = [cli, "-q", "export", out, "--origin", ORIGIN, "--format", "qgc,wpml"]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         raise SystemExit(f"bench_fleet: {' '.join(cmd)} failed ({p.returncode}): {p.stderr.strip()[-400:]}")
-    with open(os.path.join(out, "sorties.json")) as f:
-        ids = [s["id"] for s in json.load(f)["sorties"]]
+    files = ["mission_check.json"]
+    if os.path.exists(os.path.join(out, "sorties.json")) and not os.path.exists(os.path.join(out, "trajectory.csv")):
+        with open(os.path.join(out, "sorties.json")) as f:
+            files = [f"mission_check_{s['id']:02d}.json" for s in json.load(f)["sorties"]]
     missions = []
-    for i in ids:
-        with open(os.path.join(out, f"mission_check_{i:02d}.json")) as f:
+    for name in files:
+        with open(os.path.join(out, name)) as f:
             missions.append(max(e["estimated_flight_s"] for e in json.load(f)["exports"]))
     return missions
 
@@ -130,6 +133,8 @@ def main():
             print(f"bench_fleet: {case['name']} run {i + 1}/{args.runs}", file=sys.stderr)
             out = os.path.join(tmp, "one")
             r, wall = plan(cli, case, [], out)
+            if case["budget"] and i == 0:
+                one_mission_s = export_missions(cli, out)[0]
             one.append((r, wall))
             shutil.rmtree(out, ignore_errors=True)
             out = os.path.join(tmp, "split")
@@ -157,6 +162,7 @@ def main():
             "compute_ratio": med([compute_ms(r) for r, _, _ in split]) / med([compute_ms(r) for r, _ in one]),
             "one_wall_ms": med([w for _, w in one]), "wall_ms": med([w for _, w, _ in split]),
             "missions_s": c[0].get("missions_s"), "swap_s": split[0][0]["sorties"]["swap_s"],
+            "one_mission_s": one_mission_s if case["budget"] else None,
         })
     shutil.rmtree(tmp, ignore_errors=True)
 
@@ -207,7 +213,9 @@ def main():
             md += ["", f"{r['case']['name']}: the sorties' missions as exported: " +
                    " / ".join(f"{m:.1f} s" for m in r["missions_s"]) +
                    f" (longest {max(r['missions_s']):.1f} s; together {sum(r['missions_s']):.1f} s, "
-                   f"{sum(r['missions_s']) / single:.2f}x the single flight's trajectory); mission.swap_s = "
+                   f"{sum(r['missions_s']) / single:.2f}x the single flight's trajectory, "
+                   f"{sum(r['missions_s']) / r['one_mission_s']:.2f}x the single flight's mission of "
+                   f"{r['one_mission_s']:.1f} s, which does not return home); mission.swap_s = "
                    f"{r['swap_s']:.0f} s between sorties."]
     md += ["", "The flight times, coverage, separation and sortie counts are deterministic (the same in every run); "
            "only the milliseconds and their ratios vary with the machine's load."]
