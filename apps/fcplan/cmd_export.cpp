@@ -421,7 +421,8 @@ int run_export(const ExportFlags& f) {
       const std::string nn = io::sortie_dir_name(s.value("id", 0));
       spdlog::info("sortie {} (drone {}, take-off at {:.1f} s)", nn, s.value("drone", 0), s.value("start_s", 0.0));
       const double estimate_s = export_flight(f, io::read_sortie(plan, fs::path(f.dir) / "sorties" / nn), "_" + nn);
-      // The budget holds the trajectory; a mission flown through waypoints takes longer.
+      // The planner holds each sortie's mission, as exported with the defaults, within the budget;
+      // other settings (a smaller --acceptance-radius, --follow path) can make it longer.
       if (const double budget = sj.value("flight_budget_s", 0.0); budget > 0.0 && estimate_s > budget)
         spdlog::warn("sortie {}: its mission is estimated at {:.0f} s, over mission.flight_budget_s = {:.0f} s (its "
                      "trajectory takes {:.0f} s): keep the battery's reserve for it, fly the trajectory offboard "
