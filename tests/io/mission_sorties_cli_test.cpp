@@ -24,12 +24,8 @@ nlohmann::json read_json(const std::filesystem::path& p) {
 
 TEST(MissionSortiesCli, ExportsOneMissionPerSortieInOrder) {
   const auto dir = test::temp_dir("cli-sorties");
-  const auto cloud = test::write_cylinder_cloud(dir);
   const auto out = dir / "plan";
-  std::filesystem::remove_all(out);
-  const auto planned = test::run_cli("plan " + cloud.string() + " --out " + out.string() +
-                                     " --no-view --set scene.start_m=[11.5,0,0] --set scene.has_ground=false"
-                                     " --set trajectory.max_iterations=40 --set mission.flight_budget_s=90");
+  const auto planned = test::plan_cylinder_sorties(dir, "--no-view");
   ASSERT_EQ(planned.exit_code, 0) << planned.output;
   const auto sorties = read_json(out / "sorties.json");
   const std::size_t n = sorties["sorties"].size();

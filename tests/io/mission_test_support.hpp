@@ -17,6 +17,7 @@
 #include "fcplan/scenes/synthetic.hpp"
 #include "fcplan/trajectory/minco.hpp"
 #include "fcplan/trajectory/problem.hpp"
+#include "test_support.hpp"
 
 namespace fcplan::test {
 
@@ -88,6 +89,16 @@ inline std::filesystem::path write_cylinder_cloud(const std::filesystem::path& d
   out.precision(9);
   for (const Vec3& p : scenes::cylinder().points) out << p.x() << " " << p.y() << " " << p.z() << "\n";
   return path;
+}
+
+// `fcplan plan` of that cylinder into dir/plan (replaced), in sorties whose missions fit 90 s:
+// several of them (issue 22). `extra` adds options (--no-view).
+inline CliRun plan_cylinder_sorties(const std::filesystem::path& dir, const std::string& extra = "") {
+  const auto out = dir / "plan";
+  std::filesystem::remove_all(out);
+  return run_cli("plan " + write_cylinder_cloud(dir).string() + " --out " + out.string() + " " + extra +
+                 " --set scene.start_m=[11.5,0,0] --set scene.has_ground=false"
+                 " --set trajectory.max_iterations=40 --set mission.flight_budget_s=90");
 }
 
 // A plan folder for the follow mode: the plan files, trajectory_pieces.json, the cylinder's cloud

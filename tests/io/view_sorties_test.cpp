@@ -189,12 +189,8 @@ TEST(ViewSorties, ABadSortiesJsonIsRefusedByItsField) {
 // the same from the folder. Both read back against sorties.json.
 TEST(ViewSorties, PlanAndViewShowEverySortie) {
   const auto dir = test::temp_dir("view-sorties-cli");
-  const auto cloud = test::write_cylinder_cloud(dir);
   const auto out = dir / "plan";
-  std::filesystem::remove_all(out);
-  const auto planned = test::run_cli("plan " + cloud.string() + " --out " + out.string() +
-                                     " --set scene.start_m=[11.5,0,0] --set scene.has_ground=false"
-                                     " --set trajectory.max_iterations=40 --set mission.flight_budget_s=90");
+  const auto planned = test::plan_cylinder_sorties(dir);
   ASSERT_EQ(planned.exit_code, 0) << planned.output;
   std::ifstream in(out / "sorties.json");
   const json sj = json::parse(in);
