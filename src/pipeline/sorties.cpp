@@ -26,7 +26,7 @@ using Clock = std::chrono::steady_clock;
 // Rounds of splitting a sortie again whose checked flight exceeded the budget.
 constexpr int kResplitRounds = 8;
 // Rounds of the whole split again with the cap the flown sorties call for, before single sorties are
-// split again: the missions run 10-20 % over the trajectories the split estimates.
+// split again: the missions run 20-25 % over the trajectories on MBS, more on short sorties.
 constexpr int kRecalibrations = 2;
 // The first split's cap: the budget shrunk by the single flight's own share of mission over
 // trajectory, and by this much more (sorties differ from one another).
@@ -34,11 +34,11 @@ constexpr double kPriorMargin = 0.97;
 // `fcplan export` rebuilds the map in the input frame, so its mission estimate differs from the
 // planner's a little (MBS, B = 300 s: 262 against 264 s); a mission is held to the budget less this share.
 constexpr double kMissionMargin = 0.01;
+// Caps tried for the makespan of several drones, between the longest round trip and the budget.
+constexpr int kCapSteps = 60;
 
 // What a sortie asks of the battery: its trajectory, or its mission with the export's margin.
 double need_s(const Sortie& s) { return std::max(s.duration_s(), s.mission_s / (1.0 - kMissionMargin)); }
-// Caps tried for the makespan of several drones, between the longest round trip and the budget.
-constexpr int kCapSteps = 60;
 
 std::vector<Vec3> homes_of(const PlannerConfig& config) {
   const int k = std::max(1, config.mission.drones);
@@ -207,11 +207,10 @@ Split scored(std::vector<Piece> pieces, int drones, bool one_home, double swap_s
   return s;
 }
 
-// The split of one rotation: under the budget (`budget_s` of estimated time, 0 = none) for one
+// The split of one rotation: under the budget (`budget` of estimated time, 0 = none) for one
 // drone; for several, the cap whose split has the shortest estimated makespan (then the smallest total).
-Split split_rotation(const SplitModel& model, const PlannerConfig& config, bool one_home, double budget_s) {
+Split split_rotation(const SplitModel& model, const PlannerConfig& config, bool one_home, double budget) {
   const SplitModel& m = model;
-  const double budget = budget_s;
   const int drones = config.mission.drones;
   if (drones == 1) {
     Split s = scored(split(m, 0, m.size(), budget), 1, one_home, 0.0);
@@ -467,7 +466,7 @@ SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const 
         if (budget > 0.0 && need_s(flown[i]) > budget)
           next_cap = std::min(next_cap, pieces[i].estimate_s * budget / need_s(flown[i]));
       if (next_cap == cap || round == kRecalibrations) break;
-      cap = std::min(next_cap, cap) * 0.99;
+      cap = next_cap * 0.99;
       ++out.recalibrations;
     }
     for (int round = 0;; ++round) {

@@ -10,9 +10,10 @@
 //      with several drones, the cap that minimises the estimated makespan;
 //   3. each sortie planned again from home to home by the hierarchical planner on its viewpoints,
 //      its trajectory optimised and checked, and its follow-mode mission timed as `fcplan export`
-//      makes it (MissionModel); while a sortie's trajectory or mission exceeds the budget, the whole
-//      split again with the cap shrunk by the largest overrun seen (at most kRecalibrations times),
-//      then a sortie still over it split again with a tighter cap;
+//      makes it (MissionModel), the first split's cap being the budget shrunk by the single
+//      flight's own share of mission over trajectory; while a sortie's trajectory or mission
+//      exceeds the budget, the whole split again with the cap its overrun calls for (at most
+//      kRecalibrations times), then a sortie still over it split again with a tighter cap;
 //   4. the sorties assigned to the drones (longest first to the drone that finishes first), each
 //      drone's next take-off mission.swap_s after its landing (the battery swap), and each sortie's
 //      take-off delayed until it keeps mission.separation_m from every drone in the air at every
@@ -47,8 +48,8 @@ struct Sortie {
   PlanningResult planning;       // path viewpoint indices refer to Plan::viewpoints
   TrajectoryResult trajectory;   // from home (t = 0) to home
   std::optional<PhotoSchedule> photos;
-  // The follow-mode mission `fcplan export` makes of it, estimated (mission_flight_s): the flight
-  // that must fit the battery, take-off and landing included.
+  // The follow-mode mission `fcplan export` makes of it, estimated (MissionModel; 0 without a
+  // budget): the flight that must fit the battery, take-off and landing included.
   double mission_s = 0.0;
   double duration_s() const { return trajectory.execution_time_s; }
   // What the battery must hold: the longer of the trajectory and its mission.
