@@ -291,6 +291,114 @@ Sortie fly(const Piece& piece, const SplitModel& model, const Plan& plan, const 
   return s;
 }
 
+// What flying a piece needs besides the piece.
+struct FlyContext {
+  const Plan& plan;
+  const std::vector<Vec3>& homes;
+  const std::vector<Vec3>& cloud;
+  const SparseOccupancy& surface;
+  const MissionModel* mission;  // null without a budget
+  const PlannerConfig& config;
+};
+
+// The pieces of a split (in the order of `model`, the rotation chosen) and their sorties, flown
+// where `done` says so.
+struct Flights {
+  SplitModel model;
+  std::vector<Piece> pieces;
+  std::vector<Sortie> flown;
+  std::vector<char> done;
+};
+
+void fly_pending(Flights& f, const FlyContext& c) {
+  tbb::parallel_for(std::size_t{0}, f.pieces.size(), [&](std::size_t i) {
+    if (!f.done[i]) f.flown[i] = fly(f.pieces[i], f.model, c.plan, c.homes, c.cloud, c.surface, c.mission, c.config);
+  });
+  std::fill(f.done.begin(), f.done.end(), 1);
+}
+
+// The split estimates trajectory time; the mission flown takes longer by a share that depends on
+// the sortie (its corners, photos, take-off and landing). The first split holds its estimates to
+// the budget shrunk by the single flight's own share (its photos scheduled as a sortie's are, when
+// it has none; `one_mission_s` its mission when already timed).
+double first_cap(const FlyContext& c, double one_mission_s) {
+  const double budget = c.config.mission.flight_budget_s;
+  if (!c.mission) return budget;
+  const Plan& plan = c.plan;
+  const std::optional<PhotoSchedule> photos =
+      plan.photos ? plan.photos
+                  : schedule_photos(timed_flight(*plan.trajectory, plan.planning.path), c.surface, CaptureStageConfig(c.config));
+  const double single_mission_s = one_mission_s > 0.0 ? one_mission_s : c.mission->flight_s(*plan.trajectory, photos);
+  return budget * std::min(1.0, plan.trajectory->execution_time_s / single_mission_s) * kPriorMargin;
+}
+
+// The whole split at `cap`, flown; while some sortie overruns the budget, the whole split again
+// with the cap its overrun calls for (at most kRecalibrations times), so that the cuts can move:
+// splitting single sorties in two would add a round trip home each.
+Flights split_and_fly(const SplitModel& unrotated, double cap, bool one_home, const FlyContext& c, int& recalibrations) {
+  const double budget = c.config.mission.flight_budget_s;
+  for (int round = 0;; ++round) {
+    Flights f;
+    f.model = unrotated;
+    f.pieces = first_split(f.model, c.config, one_home, cap);
+    f.flown.assign(f.pieces.size(), Sortie{});
+    f.done.assign(f.pieces.size(), 0);
+    fly_pending(f, c);
+    // The cap that would have held each sortie over the budget to it, were its flight in
+    // proportion to its estimate (a short sortie's take-off and landing weigh more: only the
+    // sorties over the budget decide).
+    double next_cap = cap;
+    for (std::size_t i = 0; i < f.pieces.size(); ++i)
+      if (budget > 0.0 && need_s(f.flown[i]) > budget)
+        next_cap = std::min(next_cap, f.pieces[i].estimate_s * budget / need_s(f.flown[i]));
+    if (next_cap == cap || round == kRecalibrations) return f;
+    cap = next_cap * 0.99;
+    ++recalibrations;
+  }
+}
+
+// Each sortie still over the budget split again, on its own viewpoints, with a cap tighter by the
+// share it overran, until all fit; PlanningError for a single viewpoint's sortie over it.
+void resplit_over_budget(Flights& f, const FlyContext& c, int& resplits) {
+  const double budget = c.config.mission.flight_budget_s;
+  for (int round = 0;; ++round) {
+    fly_pending(f, c);
+    Flights next;
+    bool changed = false;
+    for (std::size_t i = 0; i < f.pieces.size(); ++i) {
+      const Piece& piece = f.pieces[i];
+      const double d = need_s(f.flown[i]);
+      if (budget <= 0.0 || d <= budget) {
+        next.pieces.push_back(piece);
+        next.flown.push_back(std::move(f.flown[i]));
+        next.done.push_back(1);
+        continue;
+      }
+      if (piece.last - piece.first == 1 || round == kResplitRounds) {
+        std::ostringstream m;
+        m << std::fixed << std::setprecision(1) << "mission.flight_budget_s = " << budget << " s: the sortie over "
+          << piece.last - piece.first << " viewpoint(s) from viewpoint " << f.model.order[piece.first] << " needs "
+          << d << " s when flown (its trajectory " << f.flown[i].duration_s() << " s, its exported mission "
+          << f.flown[i].mission_s << " s); raise mission.flight_budget_s";
+        throw PlanningError(m.str());
+      }
+      const double cap = piece.estimate_s * budget / d * 0.98;
+      for (Piece p : split(f.model, piece.first, piece.last, cap)) {
+        p.drone = piece.drone;
+        next.pieces.push_back(p);
+        next.flown.emplace_back();
+        next.done.push_back(0);
+      }
+      ++resplits;
+      changed = true;
+    }
+    f.pieces = std::move(next.pieces);
+    f.flown = std::move(next.flown);
+    f.done = std::move(next.done);
+    if (!changed) return;
+  }
+}
+
 }  // namespace
 
 struct MissionModel::Impl {
@@ -429,85 +537,11 @@ SortiePlan plan_sorties(const Plan& plan, const std::vector<Vec3>& cloud, const 
     const SplitModel unrotated = split_model(plan, out.homes_m, config);
     out.model_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     const SparseOccupancy surface = SparseOccupancy::of_points(cloud, *config.scene.map_resolution_m);
-    SplitModel model;
-    std::vector<Piece> pieces;
-    std::vector<Sortie> flown;
-    std::vector<char> done;
-    const auto fly_pending = [&] {
-      tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t i) {
-        if (!done[i]) flown[i] = fly(pieces[i], model, plan, out.homes_m, cloud, surface, mission ? &*mission : nullptr, config);
-      });
-      std::fill(done.begin(), done.end(), 1);
-    };
-    // The split estimates trajectory time; the mission flown takes longer by a share that depends
-    // on the sortie (its corners, photos, take-off and landing). The first split holds its
-    // estimates to the budget shrunk by the single flight's own share; while some sortie still
-    // overruns, the whole split again with the cap its overrun calls for, so that the cuts can
-    // move (splitting single sorties in two would add a round trip home each).
-    double cap = budget;
-    if (mission) {  // the single flight's photos as a sortie takes them, when it has none
-      const std::optional<PhotoSchedule> photos =
-          plan.photos ? plan.photos
-                      : schedule_photos(timed_flight(*plan.trajectory, plan.planning.path), surface, CaptureStageConfig(config));
-      const double single_mission_s = one_mission_s > 0.0 ? one_mission_s : mission->flight_s(*plan.trajectory, photos);
-      cap = budget * std::min(1.0, out.one_flight_s / single_mission_s) * kPriorMargin;
-    }
-    for (int round = 0;; ++round) {
-      model = unrotated;
-      pieces = first_split(model, config, one_home, cap);
-      flown.assign(pieces.size(), Sortie{});
-      done.assign(pieces.size(), 0);
-      fly_pending();
-      // The cap that would have held each sortie over the budget to it, were its flight in
-      // proportion to its estimate (a short sortie's take-off and landing weigh more: only the
-      // sorties over the budget decide).
-      double next_cap = cap;
-      for (std::size_t i = 0; i < pieces.size(); ++i)
-        if (budget > 0.0 && need_s(flown[i]) > budget)
-          next_cap = std::min(next_cap, pieces[i].estimate_s * budget / need_s(flown[i]));
-      if (next_cap == cap || round == kRecalibrations) break;
-      cap = next_cap * 0.99;
-      ++out.recalibrations;
-    }
-    for (int round = 0;; ++round) {
-      fly_pending();
-      std::vector<Piece> next_pieces;
-      std::vector<Sortie> next_flown;
-      std::vector<char> next_done;
-      bool changed = false;
-      for (std::size_t i = 0; i < pieces.size(); ++i) {
-        const double d = need_s(flown[i]);
-        if (budget <= 0.0 || d <= budget) {
-          next_pieces.push_back(pieces[i]);
-          next_flown.push_back(std::move(flown[i]));
-          next_done.push_back(1);
-          continue;
-        }
-        if (pieces[i].last - pieces[i].first == 1 || round == kResplitRounds) {
-          std::ostringstream m;
-          m << std::fixed << std::setprecision(1) << "mission.flight_budget_s = " << budget
-            << " s: the sortie over " << pieces[i].last - pieces[i].first << " viewpoint(s) from viewpoint "
-            << model.order[pieces[i].first] << " needs " << d << " s when flown (its trajectory "
-            << flown[i].duration_s() << " s, its exported mission " << flown[i].mission_s
-            << " s); raise mission.flight_budget_s";
-          throw PlanningError(m.str());
-        }
-        // Tighter by the share the flight overran, on this piece's viewpoints only.
-        const double cap = pieces[i].estimate_s * budget / d * 0.98;
-        for (Piece p : split(model, pieces[i].first, pieces[i].last, cap)) {
-          p.drone = pieces[i].drone;
-          next_pieces.push_back(p);
-          next_flown.emplace_back();
-          next_done.push_back(0);
-        }
-        ++out.resplits;
-        changed = true;
-      }
-      pieces = std::move(next_pieces);
-      flown = std::move(next_flown);
-      done = std::move(next_done);
-      if (!changed) break;
-    }
+    const FlyContext ctx{plan, out.homes_m, cloud, surface, mission ? &*mission : nullptr, config};
+    Flights f = split_and_fly(unrotated, first_cap(ctx, one_mission_s), one_home, ctx, out.recalibrations);
+    resplit_over_budget(f, ctx, out.resplits);
+    std::vector<Piece>& pieces = f.pieces;
+    std::vector<Sortie>& flown = f.flown;
     std::vector<double> durations;
     for (const Sortie& s : flown) durations.push_back(s.duration_s());
     assign(pieces, drones, one_home, durations, config.mission.swap_s);
