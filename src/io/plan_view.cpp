@@ -141,7 +141,7 @@ double sortie_field(const json& entry, std::size_t k, const char* key, double mi
   const bool ok = v && (integer ? v->is_number_integer() : v->is_number()) && v->get<double>() >= min;
   if (!ok)
     throw InputError(file.string() + ": sorties[" + std::to_string(k) + "]." + key + " is " +
-                     (v ? "\"" + v->dump() + "\"" : std::string("missing")) + ", expected " +
+                     (v ? v->dump() : std::string("missing")) + ", expected " +
                      (integer ? "an integer" : "a number") + " of at least " + std::to_string(static_cast<int>(min)) +
                      "; this is not the sorties.json `fcplan plan` writes: re-plan");
   return v->get<double>();
