@@ -67,7 +67,6 @@ class SafetyModel {
   enum class Verdict { kSafe, kInternal, kTooClose, kBelowGround, kAirspace };
   Verdict check(const Vec3& p) const;
   bool safe(const Vec3& p) const { return check(p) == Verdict::kSafe; }
-  double clearance_m() const { return clearance_m_; }  // the nearest a viewpoint may come to the cloud
 
  private:
   const VoxelMap& map_;
