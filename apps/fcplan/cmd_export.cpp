@@ -39,7 +39,7 @@ struct ExportFlags {
   std::string dir, origin, utm, offset, home, gimbal_range, autopilot = "px4", out, follow, cloud, photos = "all";
   std::vector<std::string> formats;
   double heading_deg = 90.0, takeoff_height_m = 2.5, hold_s = 1.0, follow_tolerance_m = 0.2, photo_radius_m = 1.0;
-  double aim_tolerance_deg = 10.0;
+  double aim_tolerance_deg = mission::kDefaultAimToleranceDeg;
   std::optional<double> speed_mps;  // not given: the plan's limits.v_max_mps
   bool force = false, no_setpoints = false;
   double acceptance_radius_m = 2.0, max_height_m = 120.0, max_leg_m = 1000.0;
@@ -324,25 +324,9 @@ io::Mission build(const ExportFlags& f, const io::PlanFolder& plan, const io::Ge
   // Photos evenly spaced between two waypoint photos are the camera's own (a run), not waypoints;
   // a run's photo whose aim the even turn between the waypoints around it misses gets a waypoint
   // that aims there (and takes no photo).
-  mission::PhotoTriggers triggers = mission::photo_triggers(photos);
-  std::vector<int> photo_of;
-  const auto follow = [&] {
-    return mission::follow_trajectory(trajectory, triggers.waypoint_photos(photos, photo_of), clearance->legs(), config);
-  };
-  mission::FollowPath path = follow();
-  // The waypoints move when aims are added: again until every run photo is within the tolerance.
-  constexpr int kAimPasses = 4;
-  for (int pass = 0; pass < kAimPasses; ++pass) {
-    std::vector<int> off = mission::photos_off_the_even_turn(path, photos, triggers, f.aim_tolerance_deg);
-    off.erase(std::remove_if(off.begin(), off.end(),
-                             [&](int k) { return std::binary_search(triggers.aims.begin(), triggers.aims.end(), k); }),
-              off.end());
-    if (off.empty()) break;
-    std::vector<int> aims;
-    std::merge(triggers.aims.begin(), triggers.aims.end(), off.begin(), off.end(), std::back_inserter(aims));
-    triggers.aims = std::move(aims);
-    path = follow();
-  }
+  mission::PhotoTriggers triggers;
+  const mission::FollowPath path =
+      mission::follow_with_camera_runs(trajectory, photos, clearance->legs(), config, f.aim_tolerance_deg, triggers);
   spdlog::info("following the trajectory: {} waypoints within {:.2f} m of it (tolerance {} m), legs at least {:.2f} m "
                "from the cloud; {} photos at {}, {} of them at waypoints and {} taken by the camera's interval runs",
                path.waypoints.size(), path.max_deviation_m, f.follow_tolerance_m, path.min_leg_clearance_m,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 
 #include "fcplan/core/angles.hpp"
@@ -368,6 +369,28 @@ std::vector<int> photos_off_the_even_turn(const FollowPath& path, const std::vec
       if (off > deg2rad(tolerance_deg)) out.push_back(static_cast<int>(k));
     }
   return out;
+}
+
+FollowPath follow_with_camera_runs(const Trajectory& trajectory, const std::vector<Photo>& photos,
+                                   const LegClearance& clearance, const FollowConfig& config, double aim_tolerance_deg,
+                                   PhotoTriggers& triggers) {
+  triggers = photo_triggers(photos);
+  std::vector<int> photo_of;
+  const auto follow = [&] { return follow_trajectory(trajectory, triggers.waypoint_photos(photos, photo_of), clearance, config); };
+  FollowPath path = follow();
+  constexpr int kAimPasses = 4;
+  for (int pass = 0; pass < kAimPasses; ++pass) {
+    std::vector<int> off = photos_off_the_even_turn(path, photos, triggers, aim_tolerance_deg);
+    off.erase(std::remove_if(off.begin(), off.end(),
+                             [&](int k) { return std::binary_search(triggers.aims.begin(), triggers.aims.end(), k); }),
+              off.end());
+    if (off.empty()) break;
+    std::vector<int> aims;
+    std::merge(triggers.aims.begin(), triggers.aims.end(), off.begin(), off.end(), std::back_inserter(aims));
+    triggers.aims = std::move(aims);
+    path = follow();
+  }
+  return path;
 }
 
 }  // namespace fcplan::mission

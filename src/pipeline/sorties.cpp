@@ -437,7 +437,9 @@ double MissionModel::flight_s(const TrajectoryResult& trajectory, const std::opt
   if (photos)
     for (const Photo& p : photos->photos)
       shots.push_back({std::min(p.t_s, trajectory.trajectory.duration_s()), p.pose, p.viewpoint});
-  const mission::FollowPath path = mission::follow_trajectory(trajectory.trajectory, shots, impl_->legs, impl_->follow);
+  mission::PhotoTriggers triggers;
+  const mission::FollowPath path = mission::follow_with_camera_runs(trajectory.trajectory, shots, impl_->legs, impl_->follow,
+                                                                    mission::kDefaultAimToleranceDeg, triggers);
   return mission::estimate_follow_flight(path, impl_->takeoff, impl_->limits).total_s();
 }
 

@@ -117,4 +117,16 @@ FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Pho
 std::vector<int> photos_off_the_even_turn(const FollowPath& path, const std::vector<Photo>& photos,
                                            const PhotoTriggers& triggers, double tolerance_deg);
 
+// The default aim tolerance (`fcplan export --aim-tolerance`).
+inline constexpr double kDefaultAimToleranceDeg = 10.0;
+
+// The follow path `fcplan export` flies (and the sorties' budget times): photos evenly spaced
+// between two waypoint photos are the camera's own runs, not waypoints, and a run photo whose aim
+// the even turn misses by more than `aim_tolerance_deg` gets an aim-only waypoint; again, as the
+// waypoints move, until every run photo is within it (at most 4 passes). `triggers` gets the runs
+// and the aims.
+FollowPath follow_with_camera_runs(const Trajectory& trajectory, const std::vector<Photo>& photos,
+                                   const LegClearance& clearance, const FollowConfig& config, double aim_tolerance_deg,
+                                   PhotoTriggers& triggers);
+
 }  // namespace fcplan::mission
