@@ -1,4 +1,4 @@
-// Sorties on a benchmark scene (issue 22): on Christ with a 90 s budget the split's estimates are
+// Sorties on a benchmark scene (issue 22): on Christ with a 70 s budget the split's estimates are
 // optimistic for some sorties, whose missions as exported then exceed the budget; the split is made
 // again until every sortie's checked flight and mission fit.
 #include <gtest/gtest.h>
@@ -18,8 +18,8 @@ TEST(SortiesScene, ASortieOverTheBudgetWhenFlownIsSplitAgainUntilAllFit) {
   PlannerConfig config;
   io::apply_config_file(config, (test::source_dir() / "configs" / "christ.yaml").string());
   // Christ's missions as exported take 1.2 to 2.5 times their trajectories (the shortest sorties
-  // the most): at 90 s the first split's sorties overrun, and the split is made again until all fit.
-  config.mission.flight_budget_s = 90.0;
+  // the most): at 70 s the first split's sorties overrun, and the split is made again until all fit.
+  config.mission.flight_budget_s = 70.0;
   const auto input = io::read_cloud((test::shared_dir() / "scenes" / "christ_full.pcd").string());
   SceneOptions o;
   o.evaluate = false;
@@ -29,8 +29,8 @@ TEST(SortiesScene, ASortieOverTheBudgetWhenFlownIsSplitAgainUntilAllFit) {
   EXPECT_GE(sp.recalibrations + sp.resplits, 1);  // the path this test is for
   std::set<int> visited;
   for (const Sortie& so : sp.sorties) {
-    EXPECT_LE(so.duration_s(), 90.0);
-    EXPECT_LE(so.mission_s, 90.0);
+    EXPECT_LE(so.duration_s(), config.mission.flight_budget_s);
+    EXPECT_LE(so.mission_s, config.mission.flight_budget_s);
     EXPECT_TRUE(so.trajectory.violations.empty());
     for (int v : so.viewpoints) EXPECT_TRUE(visited.insert(v).second) << "viewpoint " << v << " flown twice";
   }
