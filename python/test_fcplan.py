@@ -125,13 +125,13 @@ class Sorties(unittest.TestCase):
         os.makedirs(WORK, exist_ok=True)
         np.savetxt(cloud_file, cylinder(height=30.0, n_up=60))
         config = {"scene": {"start_m": [10.0, 0.0, 0.0], "has_ground": False}, "trajectory": {"max_iterations": 30},
-                  "mission": {"flight_budget_s": 120}}
+                  "mission": {"flight_budget_s": 100}}
         plan = fcplan.plan(fcplan.read_cloud(cloud_file), config, evaluate=False)
         s = plan.sorties
         self.assertGreaterEqual(len(s["sorties"]), 2)
         for so in s["sorties"]:  # the trajectory and the mission as exported both fit
-            self.assertLessEqual(so["duration_s"], 120.0)
-            self.assertLessEqual(so["mission_estimate_s"], 120.0)
+            self.assertLessEqual(so["duration_s"], 100.0)
+            self.assertLessEqual(so["mission_estimate_s"], 100.0)
         self.assertEqual(plan.trajectory.shape[0], 0)  # several sorties: no whole-plan trajectory
         self.assertEqual(plan.violations, [])
         py_dir = plan.write(fresh("sorties-py"), view=False)
@@ -139,7 +139,7 @@ class Sorties(unittest.TestCase):
         env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
         subprocess.run([CLI, "-q", "plan", cloud_file, "--no-view", "--no-eval", "--out", cli_dir, "--set",
                         "scene.start_m=[10,0,0]", "--set", "scene.has_ground=false", "--set",
-                        "trajectory.max_iterations=30", "--set", "mission.flight_budget_s=120"], check=True, env=env)
+                        "trajectory.max_iterations=30", "--set", "mission.flight_budget_s=100"], check=True, env=env)
         for k in range(1, len(s["sorties"]) + 1):
             for name in ("path.csv", "trajectory.csv", "photos.csv"):
                 rel = os.path.join("sorties", f"{k:02d}", name)
