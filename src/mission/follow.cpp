@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <map>
+#include <queue>
 #include <sstream>
 
 #include "fcplan/core/angles.hpp"
@@ -11,12 +13,19 @@
 namespace fcplan::mission {
 namespace {
 
-double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+// The distance from p to the segment a -> b, and (in `t`) where on it the nearest point lies.
+double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b, double& t) {
   const Vec3 ab = b - a;
   const double l2 = ab.squaredNorm();
+  t = 0.0;
   if (l2 == 0.0) return (p - a).norm();
-  const double t = std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
+  t = std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
   return (p - (a + t * ab)).norm();
+}
+
+double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  double t;
+  return point_segment_distance(p, a, b, t);
 }
 
 // The trajectory sampled every dt, with the photo instants added, and which sample is which photo.
@@ -84,10 +93,17 @@ void check_inputs(const Trajectory& trajectory, const std::vector<Photo>& photos
 }
 
 // The greedy reduction: indices of the samples kept as waypoints.
+// The legs found between two samples that must be kept, by the two instants: the ends of the legs
+// (as sample counts after the first) and how many were forced. The samples between two instants
+// are the same in every reduction of one trajectory, and so are the legs: the passes of
+// follow_with_camera_runs, which add aim waypoints here and there, reduce only the stretches
+// they change.
+using LegMemo = std::map<std::pair<double, double>, std::pair<std::vector<std::size_t>, int>>;
+
 class Reduction {
  public:
-  Reduction(const Samples& s, const LegClearance& clearance, double tolerance_m)
-      : s_(s), clearance_(clearance), tolerance_(tolerance_m) {}
+  Reduction(const Samples& s, const LegClearance& clearance, double tolerance_m, LegMemo* memo)
+      : s_(s), clearance_(clearance), tolerance_(tolerance_m), memo_(memo) {}
 
   std::vector<std::size_t> run(int& forced) {
     std::vector<std::size_t> kept{0};
@@ -96,8 +112,22 @@ class Reduction {
     while (a < last) {
       std::size_t stop = a + 1;  // the next sample that must be kept: a photo or the end
       while (stop < last && s_.photo[stop] < 0) ++stop;
-      const std::vector<std::size_t> legs = balanced(a, stop, forced);
-      kept.insert(kept.end(), legs.begin(), legs.end());
+      const std::pair<double, double> key{s_.states[a].t_s, s_.states[stop].t_s};
+      const auto known = memo_ ? memo_->find(key) : LegMemo::iterator{};
+      if (memo_ && known != memo_->end()) {
+        for (std::size_t after : known->second.first) kept.push_back(a + after);
+        forced += known->second.second;
+      } else {
+        int f = 0;
+        const std::vector<std::size_t> legs = balanced(a, stop, f);
+        kept.insert(kept.end(), legs.begin(), legs.end());
+        forced += f;
+        if (memo_) {
+          std::vector<std::size_t> after;
+          for (std::size_t e : legs) after.push_back(e - a);
+          memo_->emplace(key, std::make_pair(std::move(after), f));
+        }
+      }
       a = stop;
     }
     return kept;
@@ -160,12 +190,12 @@ class Reduction {
   std::vector<std::size_t> reach(std::size_t a, std::size_t b, int step, int& forced) const {
     std::vector<std::size_t> out;
     const auto next = [&](std::size_t k) { return step > 0 ? k + 1 : k - 1; };
-    const auto ordered_tol = [&](std::size_t p, std::size_t q) { return step > 0 ? within_tolerance(p, q) : within_tolerance(q, p); };
     const auto ordered_clear = [&](std::size_t p, std::size_t q) { return step > 0 ? clear(p, q) : clear(q, p); };
     std::size_t i = a;
     while (i != b) {
       std::size_t j = next(i);
-      while (j != b && ordered_tol(i, next(j))) j = next(j);
+      ToleranceScan scan(*this, i, j, step);
+      while (j != b && scan.reaches(next(j))) j = next(j);
       if (!ordered_clear(i, j)) {
         if (j != next(i)) {
           std::size_t lo = next(i), hi = j;  // lo is taken as clear, hi is not
@@ -185,6 +215,63 @@ class Reduction {
 
   const Vec3& pos(std::size_t k) const { return s_.states[k].position; }
 
+  // within_tolerance(anchor, far) (or (far, anchor) backward) for a far end moved one sample at a
+  // time, with the same answers, without measuring every sample again at each step (the
+  // reduction's cost was this test: quadratic in a leg's samples). Moving the far end by d moves
+  // the segment's point at share w from the anchor by w d, so a sample measured at distance r
+  // from its nearest point there stays within r + w (the far end's path since): it is measured
+  // again only once that bound reaches the tolerance.
+  class ToleranceScan {
+   public:
+    ToleranceScan(const Reduction& r, std::size_t anchor, std::size_t far, int step)
+        : r_(r), anchor_(anchor), far_(far), step_(step) {}
+
+    // Whether the segment to `k`, the sample after the far end, keeps every sample between within
+    // the tolerance; it becomes the far end when it does.
+    bool reaches(std::size_t k) {
+      path_ += (r_.pos(k) - r_.pos(far_)).norm();
+      measured_.clear();
+      if (!measure(far_, k)) return false;
+      while (!due_.empty() && due_.top().path <= path_) {
+        const std::size_t m = due_.top().sample;
+        due_.pop();
+        if (!measure(m, k)) return false;
+      }
+      for (const Due& d : measured_) due_.push(d);
+      far_ = k;
+      return true;
+    }
+
+   private:
+    struct Due {
+      double path;  // the far end's path at which the sample's bound reaches the tolerance
+      std::size_t sample;
+      bool operator<(const Due& o) const { return path > o.path; }  // the earliest on top
+    };
+    // As within_tolerance measures it (the segment from the earlier sample to the later); false
+    // beyond the tolerance, else when to measure it again. The margin keeps the bound's rounding
+    // from passing a sample that within_tolerance would reject.
+    bool measure(std::size_t m, std::size_t k) {
+      constexpr double kMargin = 1e-9;
+      double t;
+      const double d = step_ > 0 ? point_segment_distance(r_.pos(m), r_.pos(anchor_), r_.pos(k), t)
+                                 : point_segment_distance(r_.pos(m), r_.pos(k), r_.pos(anchor_), t);
+      if (d > r_.tolerance_) return false;
+      const double share = step_ > 0 ? t : 1.0 - t;  // of the far end's motion
+      const double room = r_.tolerance_ - kMargin - d;
+      measured_.push_back({room <= 0.0 ? path_ : share > 0.0 ? path_ + room / share
+                                                             : std::numeric_limits<double>::infinity(),
+                           m});
+      return true;
+    }
+    const Reduction& r_;
+    std::size_t anchor_, far_;
+    int step_;
+    double path_ = 0.0;
+    std::priority_queue<Due> due_;
+    std::vector<Due> measured_;
+  };
+
   bool within_tolerance(std::size_t i, std::size_t j) const {
     for (std::size_t m = i + 1; m < j; ++m)
       if (point_segment_distance(pos(m), pos(i), pos(j)) > tolerance_) return false;
@@ -201,6 +288,7 @@ class Reduction {
   const Samples& s_;
   const LegClearance& clearance_;
   double tolerance_;
+  LegMemo* memo_;  // may be null
 };
 
 // Of each adjacent leg a corner may use: two turns then leave part of the leg between them
@@ -249,15 +337,17 @@ std::vector<double> viewpoint_pass_times(const Trajectory& trajectory, const std
   return out;
 }
 
-FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Photo>& photos,
-                             const LegClearance& clearance, const FollowConfig& c) {
+namespace {
+
+FollowPath follow(const Trajectory& trajectory, const std::vector<Photo>& photos, const LegClearance& clearance,
+                  const FollowConfig& c, LegMemo* memo) {
   check_inputs(trajectory, photos, c);
   const Samples s = sample(trajectory, photos, c.sample_dt_s);
   FollowPath path;
   path.tolerance_m = c.tolerance_m;
   path.clearance_checked = clearance.has_cloud();
   path.samples = static_cast<int>(s.states.size());
-  Reduction reduction(s, clearance, c.tolerance_m);
+  Reduction reduction(s, clearance, c.tolerance_m, memo);
   const std::vector<std::size_t> kept = reduction.run(path.forced_legs);
 
   for (std::size_t n = 0; n < kept.size(); ++n) {
@@ -293,6 +383,13 @@ FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Pho
   }
   set_corner_radii(path, clearance, c);
   return path;
+}
+
+}  // namespace
+
+FollowPath follow_trajectory(const Trajectory& trajectory, const std::vector<Photo>& photos,
+                             const LegClearance& clearance, const FollowConfig& config) {
+  return follow(trajectory, photos, clearance, config, nullptr);
 }
 
 int PhotoTriggers::triggered() const {
@@ -376,8 +473,9 @@ FollowPath follow_with_camera_runs(const Trajectory& trajectory, const std::vect
                                    PhotoTriggers& triggers) {
   triggers = photo_triggers(photos);
   std::vector<int> photo_of;
-  const auto follow = [&] { return follow_trajectory(trajectory, triggers.waypoint_photos(photos, photo_of), clearance, config); };
-  FollowPath path = follow();
+  LegMemo memo;
+  const auto reduce = [&] { return follow(trajectory, triggers.waypoint_photos(photos, photo_of), clearance, config, &memo); };
+  FollowPath path = reduce();
   constexpr int kAimPasses = 4;
   for (int pass = 0; pass < kAimPasses; ++pass) {
     std::vector<int> off = photos_off_the_even_turn(path, photos, triggers, aim_tolerance_deg);
@@ -388,7 +486,7 @@ FollowPath follow_with_camera_runs(const Trajectory& trajectory, const std::vect
     std::vector<int> aims;
     std::merge(triggers.aims.begin(), triggers.aims.end(), off.begin(), off.end(), std::back_inserter(aims));
     triggers.aims = std::move(aims);
-    path = follow();
+    path = reduce();
   }
   return path;
 }
