@@ -3,7 +3,8 @@
 # reader or to parallel code, and say in the note what it found.
 #  1. long fuzzing of every fuzz target (FUZZ_SECONDS each, default 600)
 #  2. ThreadSanitizer on the whole unit and integration suite, against a oneTBB built with TSan
-#  3. the 5-million-point case: bounded memory and the time it takes (FullScale tests)
+#  3. the 5-million-point case: bounded memory and the time it takes (FullScale tests), and the
+#     shift-invariance scenes too slow for the sanitizer run (FCPLAN_TEST_FULL=1)
 #  4. a smoke reconstruction of the demo: its photos rendered and reconstructed with COLMAP
 #     (scripts/reconstruct.sh; needs scripts/setup.sh --recon)
 set -euo pipefail
@@ -35,8 +36,8 @@ LD_LIBRARY_PATH="$PWD/$tsan_tbb${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
 TSAN_OPTIONS="suppressions=$PWD/scripts/tsan.supp halt_on_error=1 second_deadlock_stack=1" \
   build-tsan/tests/fcplan_tests --gtest_brief=1
 
-echo "== [3/4] the 5-million-point case"
-FCPLAN_FULL_SCALE=1 "$build"/tests/fcplan_tests --gtest_filter='*FullScale*' --gtest_brief=1
+echo "== [3/4] the 5-million-point case, and the slow shift-invariance scenes"
+FCPLAN_FULL_SCALE=1 FCPLAN_TEST_FULL=1 "$build"/tests/fcplan_tests --gtest_filter='*FullScale*:ShiftInvariance.*' --gtest_brief=1
 
 echo "== [4/4] a smoke reconstruction of the demo (COLMAP)"
 command -v colmap >/dev/null || { echo "test-full: colmap is missing; run scripts/setup.sh --recon" >&2; exit 1; }

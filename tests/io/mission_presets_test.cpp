@@ -181,8 +181,10 @@ void expect_targets(const std::string& scene, const std::string& cloud_file, con
   if (!test::require_shared("scenes/" + cloud_file)) return;
   const fs::path dir = test::temp_dir("presets-" + scene), plan = dir / "plan";
   const std::string cloud = (test::shared_dir() / "scenes" / cloud_file).string();
+  // The plan's own coverage evaluation is not what is tested here (the missions' clearance and
+  // photos are, below): --no-eval saves a quarter of each plan's time.
   ASSERT_EQ(cli("plan " + cloud + " -c " + (test::source_dir() / "configs" / preset).string() + " --out " +
-                plan.string() + " --no-view"), 0);
+                plan.string() + " --no-view --no-eval"), 0);
   const std::string origin = " --origin 47.3977,8.5456,488 --no-setpoints --cloud " + cloud;
   for (const char* sub : {"ardupilot", "path", "path-wpml"}) fs::create_directories(dir / sub);
   // Follow mode takes photos.csv's photos (the schedule between viewpoints too): at waypoints, and

@@ -5,6 +5,7 @@
 // optimiser that such differences steer to a nearby end point: it is checked loosely.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -24,11 +25,12 @@ struct Plan {
   std::vector<Waypoint> path;
   double path_length_m = 0.0;
   double execution_time_s = 0.0;
-  double viewpoint_coverage = 0.0;
 };
 
 Plan plan(const std::string& cloud, const std::string& args, const fs::path& out) {
-  const test::CliRun r = test::run_cli("plan " + cloud + " " + args + " --out " + out.string());
+  // No coverage evaluation and no page: what is compared is the plan, and the evaluation of the
+  // same viewpoints and trajectory would only repeat it (about a third of each run).
+  const test::CliRun r = test::run_cli("plan " + cloud + " " + args + " --no-eval --no-view --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   Plan p;
   if (r.exit_code != 0) return p;
@@ -37,8 +39,7 @@ Plan plan(const std::string& cloud, const std::string& args, const fs::path& out
   std::ifstream in(out / "report.json");
   const auto report = nlohmann::json::parse(in);
   p.path_length_m = report.at("planning").at("path_length_m").get<double>();
-  p.execution_time_s = report.at("metrics").at("execution_time_s").get<double>();
-  p.viewpoint_coverage = report.at("metrics").at("viewpoint_coverage").get<double>();
+  p.execution_time_s = report.at("trajectory").at("execution_time_s").get<double>();
   return p;
 }
 
@@ -62,7 +63,6 @@ void expect_same_plan(const Plan& a, const Plan& b) {
   for (std::size_t i = 0; i < a.path.size(); ++i)
     EXPECT_LT((b.path[i].pose.position - kShift - a.path[i].pose.position).norm(), 1e-3) << "waypoint " << i;
   EXPECT_NEAR(a.path_length_m, b.path_length_m, 1e-3);
-  EXPECT_NEAR(a.viewpoint_coverage, b.viewpoint_coverage, 0.01);
   EXPECT_NEAR(a.execution_time_s, b.execution_time_s, 0.05 * a.execution_time_s);
 }
 
@@ -91,10 +91,23 @@ void check_scene(const scenes::SyntheticScene& scene) {
   expect_same_plan(a, b);
 }
 
+// Canopy and lattice_tower take two minutes together under the sanitizers: they run in `make
+// test-full`, which sets FCPLAN_TEST_FULL=1.
+bool in_full_run() {
+  const char* full = std::getenv("FCPLAN_TEST_FULL");
+  return full && std::string(full) == "1";
+}
+
 TEST(ShiftInvariance, BoxGirder) { check_scene(scenes::box_girder()); }
-TEST(ShiftInvariance, Canopy) { check_scene(scenes::canopy()); }
-TEST(ShiftInvariance, LatticeTower) { check_scene(scenes::lattice_tower()); }
 TEST(ShiftInvariance, Tower) { check_scene(scenes::tower()); }
+TEST(ShiftInvariance, Canopy) {
+  if (!in_full_run()) GTEST_SKIP() << "NOT RUN: runs in make test-full (FCPLAN_TEST_FULL=1)";
+  check_scene(scenes::canopy());
+}
+TEST(ShiftInvariance, LatticeTower) {
+  if (!in_full_run()) GTEST_SKIP() << "NOT RUN: runs in make test-full (FCPLAN_TEST_FULL=1)";
+  check_scene(scenes::lattice_tower());
+}
 
 // Pipe without a preset, everything derived from the cloud (the issue's own case: 174 viewpoints
 // and 1313 m here, 179 and 1368 m moved, before the ties were made frame-independent).
