@@ -24,16 +24,17 @@ if [[ -z "$build" ]]; then
   cmake --build "$build" -j "$(nproc)"
 fi
 mkdir -p $build/crashes
-status=0
-for bin in $build/fuzz/fuzz_*; do
-  [[ -x "$bin" ]] || continue
+# One target: its replay, then its fuzzing; what it says goes to $build/<name>.summary.
+fuzz_one() {
+  local bin=$1 name seeds work t seed
   name=$(basename "$bin"); name=${name#fuzz_}
   seeds=fuzz/corpus/$name
   work=$build/corpus-work/$name
   mkdir -p "$work"
+  exec >"$build/$name.summary" 2>&1
   if [[ -d "$seeds" ]]; then
     echo "fuzz: $name: replaying $(ls "$seeds" | wc -l) seed inputs"
-    "$bin" -runs=0 "$seeds" >/dev/null 2>$build/$name.replay.log || { echo "fuzz: $name: a seed input crashes it:"; tail -30 $build/$name.replay.log; status=1; continue; }
+    "$bin" -runs=0 "$seeds" >/dev/null 2>$build/$name.replay.log || { echo "fuzz: $name: a seed input crashes it:"; tail -30 $build/$name.replay.log; return 1; }
   fi
   # The test command's short run uses a fixed seed, so that its mutations are the same on every
   # machine and every run (a crash it finds is found again, and CI never fails by luck); the long
@@ -42,9 +43,23 @@ for bin in $build/fuzz/fuzz_*; do
   echo "fuzz: $name: fuzzing for $t s (seed $([[ $seed == 0 ]] && echo random || echo $seed))"
   if ! "$bin" -seed=$seed -max_total_time="$t" -timeout=10 -rss_limit_mb=2048 -artifact_prefix=$build/crashes/"$name"- \
        -print_final_stats=1 "$work" ${seeds:+$([[ -d $seeds ]] && echo "$seeds")} >$build/$name.log 2>&1; then
-    echo "fuzz: $name: FOUND A CRASH (input in $build/crashes/):"; tail -40 $build/$name.log; status=1
+    echo "fuzz: $name: FOUND A CRASH (input in $build/crashes/):"; tail -40 $build/$name.log; return 1
   else
     grep -E "stat::number_of_executed_units" $build/$name.log | sed "s/^/fuzz: $name: /" || true
   fi
+}
+# Each target runs on one core: as many at once as there are cores, each for its full time.
+status=0
+bins=()
+for bin in $build/fuzz/fuzz_*; do [[ -x "$bin" ]] && bins+=("$bin"); done
+pids=()
+for bin in "${bins[@]}"; do
+  while (( $(jobs -rp | wc -l) >= $(nproc) )); do wait -n || true; done
+  fuzz_one "$bin" &
+  pids+=($!)
+done
+for i in "${!bins[@]}"; do
+  wait "${pids[$i]}" || status=1
+  name=$(basename "${bins[$i]}"); cat "$build/${name#fuzz_}.summary"
 done
 exit $status
