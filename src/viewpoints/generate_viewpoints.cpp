@@ -54,19 +54,26 @@ std::vector<Vec3> Generator::seeding_directions(const std::vector<char>& include
 }
 
 void Generator::sample_uncovered(const std::vector<char>& uncovered, int spacing, std::vector<Pose>& poses,
-                                 std::vector<int>& subspaces) {
+                                 std::vector<int>& subspaces, std::vector<char>& closer) {
   const std::vector<std::uint32_t> seeds =
       seed_units(units_, points_, seeding_directions(uncovered), uncovered, spacing);
   std::vector<UnitAttempt> attempts(seeds.size());
   tbb::parallel_for(std::size_t{0}, seeds.size(), [&](std::size_t k) {
     attempts[k] = sample_for_unit(units_, points_, seeds[k], ray_direction_[seeds[k]], visibility_, safety_,
-                                  *config_.viewpoints.distance_m);
+                                  *config_.viewpoints.distance_m, config_.viewpoints.advanced.closer_looks);
   });
   for (std::size_t k = 0; k < seeds.size(); ++k) {
     reason_[seeds[k]] = attempts[k].found ? UnseenReason::kNone : attempts[k].reason;
     if (!attempts[k].found) continue;
     poses.push_back(attempts[k].pose);
     subspaces.push_back(subspace_of(seeds[k]));
+    closer.push_back(attempts[k].closer ? 1 : 0);
+  }
+  if (outward_.empty() && std::find(closer.begin(), closer.end(), 1) != closer.end()) {
+    outward_.resize(units_.size());
+    tbb::parallel_for(std::size_t{0}, units_.size(), [&](std::size_t u) {
+      outward_[u] = outward_normal(units_, static_cast<std::uint32_t>(u), ray_direction_[u]);
+    });
   }
 }
 
@@ -98,7 +105,8 @@ void Generator::finish(const std::vector<Candidate>& chosen, const std::vector<U
     why[k] = reason_[unseen[k]];
     if (why[k] == UnseenReason::kNone) {
       const UnitAttempt a = sample_for_unit(units_, points_, unseen[k], ray_direction_[unseen[k]], visibility_,
-                                            safety_, *config_.viewpoints.distance_m);
+                                            safety_, *config_.viewpoints.distance_m,
+                                            config_.viewpoints.advanced.closer_looks);
       // A pose was found but not chosen (its gain fell under min_gain_points): counted as occluded.
       why[k] = a.found ? UnseenReason::kOccluded : a.reason;
     }

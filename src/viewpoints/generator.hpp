@@ -7,6 +7,7 @@
 #include <string>
 
 #include "fcplan/viewpoints/lazy_cover.hpp"
+#include "fcplan/viewpoints/uncovered.hpp"
 #include "fcplan/viewpoints/steps.hpp"
 #include "fcplan/viewpoints/uncovered.hpp"
 
@@ -35,9 +36,12 @@ class Generator {
   int seed_spacing() const;
   // Per unit a direction for seeding: its sampling ray, or away from the cloud's centre.
   std::vector<Vec3> seeding_directions(const std::vector<char>& include) const;
-  // New viewpoints for seeds among the `uncovered` units (sample_for_unit, in parallel).
+  // New viewpoints for seeds among the `uncovered` units (sample_for_unit, in parallel);
+  // `closer[k]` tells whether pose k is a closer look (it sees only the units that face it).
   void sample_uncovered(const std::vector<char>& uncovered, int spacing, std::vector<Pose>& poses,
-                        std::vector<int>& subspaces);
+                        std::vector<int>& subspaces, std::vector<char>& closer);
+  // The facing test of the closer looks (faces_eye) for unit u and an eye.
+  bool faces(std::uint32_t u, const Vec3& eye) const { return faces_eye(outward_[u], points_[units_.rep(u)], eye); }
   // Fills the result from the chosen poses and the units each is credited with.
   void finish(const std::vector<Candidate>& chosen, const std::vector<UnitSet>& credited, ViewpointResult& out);
 
@@ -65,7 +69,9 @@ class Generator {
   int subspace_count_;
   std::vector<Vec3> ray_direction_;   // per unit: its sampling ray (zero when it has none)
   std::vector<UnseenReason> reason_;  // per unit: why the last attempt to see it failed
+  std::vector<Vec3> outward_;         // per unit: outward_normal, filled when a closer look is first found
   std::vector<Candidate> pool_;       // paper flow: every pose evaluated
+  std::vector<char> facing_only_;     // paper flow, per pool entry: a closer look (or moved from one)
   int evaluated_ = 0;
 };
 

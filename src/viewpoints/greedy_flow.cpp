@@ -99,10 +99,11 @@ void Generator::run_greedy(ViewpointResult& out) {
     if (!any || cover.covered_points() >= target) break;
     poses.clear();
     subspaces.clear();
-    sample_uncovered(uncovered, spacing, poses, subspaces);
+    std::vector<char> closer;
+    sample_uncovered(uncovered, spacing, poses, subspaces, closer);
     spacing = std::max(1, spacing / 2);
     if (poses.empty() && spacing == 1) break;
-    cover.add(poses, subspaces);
+    cover.add(poses, subspaces, [&](std::size_t k, std::uint32_t u) { return !closer[k] || faces(u, poses[k].position); });
     cover.run(min_gain, target);
     step("repair round " + std::to_string(round), t);
   }

@@ -24,7 +24,7 @@ void LazyCover::push(int i, std::uint64_t value) {
   if (value > 0) heap_.push({value, i});
 }
 
-void LazyCover::add(const std::vector<Pose>& poses, const std::vector<int>& subspaces) {
+void LazyCover::add(const std::vector<Pose>& poses, const std::vector<int>& subspaces, const UnitFilter& keep) {
   const std::size_t first = pool_.size();
   for (std::size_t k = 0; k < poses.size(); ++k) pool_.push_back({poses[k], subspaces[k], {}});
   state_.resize(pool_.size(), kBounded);
@@ -37,7 +37,15 @@ void LazyCover::add(const std::vector<Pose>& poses, const std::vector<int>& subs
   // Each pose's words in a slot of its own, joined in pose order: the same words for any thread count.
   std::vector<std::vector<ViewWord>> found(poses.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, poses.size(), 16), [&](const auto& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k) visibility_.in_view_words(poses[k], live_, found[k]);
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      visibility_.in_view_words(poses[k], live_, found[k]);
+      if (!keep) continue;
+      for (ViewWord& v : found[k])
+        for_each_unit(v.word, v.todo, [&](std::uint32_t u) {
+          if (!keep(k, u)) v.todo &= ~(std::uint64_t{1} << (u & 63));
+        });
+      std::erase_if(found[k], [](const ViewWord& v) { return v.todo == 0; });
+    }
   });
   std::size_t total = words_.size();
   for (const auto& f : found) total += f.size();

@@ -13,7 +13,11 @@ void Generator::evaluate_from(std::size_t first) {
   std::vector<Pose> poses;
   for (std::size_t i = first; i < pool_.size(); ++i) poses.push_back(pool_[i].pose);
   auto seen = visibility_.visible_units(poses);
-  for (std::size_t i = first; i < pool_.size(); ++i) pool_[i].seen = std::move(seen[i - first]);
+  for (std::size_t i = first; i < pool_.size(); ++i) {
+    pool_[i].seen = std::move(seen[i - first]);
+    if (facing_only_[i])
+      std::erase_if(pool_[i].seen, [&](std::uint32_t u) { return !faces(u, pool_[i].pose.position); });
+  }
   evaluated_ += static_cast<int>(pool_.size() - first);
 }
 
@@ -31,6 +35,7 @@ void Generator::initial_viewpoints(std::vector<int>& fresh) {
     if (!safety_.safe(pose.position)) continue;
     fresh.push_back(static_cast<int>(pool_.size()));
     pool_.push_back({pose, subspace_of(u), {}});
+    facing_only_.push_back(0);
   }
   evaluate_from(pool_.size() - fresh.size());
 }
@@ -58,6 +63,7 @@ std::vector<int> Generator::update_poses(const std::vector<int>& fresh, const st
     if (g.moved[k]) {
       active.push_back(static_cast<int>(pool_.size()));
       pool_.push_back({working[k].pose, working[k].subspace, {}});
+      facing_only_.push_back(facing_only_[fresh[k]]);
     } else {
       active.push_back(fresh[k]);
     }
@@ -86,7 +92,8 @@ void Generator::run_paper(ViewpointResult& out) {
     if (!any) break;
     std::vector<Pose> poses;
     std::vector<int> subspaces;
-    sample_uncovered(uncovered, spacing, poses, subspaces);
+    std::vector<char> closer;
+    sample_uncovered(uncovered, spacing, poses, subspaces, closer);
     spacing = std::max(1, spacing / 2);
     if (poses.empty()) {
       if (spacing == 1) break;
@@ -96,6 +103,7 @@ void Generator::run_paper(ViewpointResult& out) {
     for (std::size_t k = 0; k < poses.size(); ++k) {
       fresh.push_back(static_cast<int>(pool_.size()));
       pool_.push_back({poses[k], subspaces[k], {}});
+      facing_only_.push_back(closer[k]);
     }
     evaluate_from(pool_.size() - poses.size());
     const std::vector<int> added = update_poses(fresh, uncovered, out, nullptr, nullptr);

@@ -233,6 +233,9 @@ struct ViewpointConfig {
                                        // quality: docs/benchmark.md, session 9)
     bool both_sides = true;            // greedy: normal poses on both sides of the surface, not only
                                        // on the side the skeleton's sampling ray leaves by
+    bool closer_looks = true;          // repair: where no usual pose sees a unit, poses nearer than
+                                       // the repair's 0.45 D down to the clearance, and 45 and 60
+                                       // degrees off its normal (viewpoints/uncovered.hpp)
   } advanced;
 
   template <class V> void visit(V&& v) {
@@ -243,6 +246,7 @@ struct ViewpointConfig {
     v("advanced.update_rounds", a.update_rounds); v("advanced.seed_spacing_m", a.seed_spacing_m);
     v("advanced.min_gain_points", a.min_gain_points); v("advanced.greedy_tolerance", a.greedy_tolerance);
     v("advanced.max_evaluations_per_pick", a.max_evaluations_per_pick); v("advanced.both_sides", a.both_sides);
+    v("advanced.closer_looks", a.closer_looks);
   }
   void validate(std::vector<std::string>& problems) const;
 };

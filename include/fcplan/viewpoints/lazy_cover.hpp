@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <queue>
 #include <vector>
 
@@ -53,8 +54,10 @@ class LazyCover {
   // the thread count.
   void set_max_evaluations_per_pick(int n) { max_evaluations_ = std::max(0, n); }
 
-  // Adds candidates (pose, subspace), their keys bounded against what is covered now.
-  void add(const std::vector<Pose>& poses, const std::vector<int>& subspaces);
+  // Adds candidates (pose, subspace), their keys bounded against what is covered now. With
+  // `keep`, candidate k sees only the units u in its view for which keep(k, u) holds.
+  using UnitFilter = std::function<bool(std::size_t k, std::uint32_t u)>;
+  void add(const std::vector<Pose>& poses, const std::vector<int>& subspaces, const UnitFilter& keep = {});
   // Picks greedily while the best candidate adds at least `min_gain` points, until `stop_points`
   // points are covered.
   void run(std::uint64_t min_gain, std::uint64_t stop_points = ~std::uint64_t{0});

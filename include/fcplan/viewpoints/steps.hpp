@@ -2,6 +2,7 @@
 // generate_viewpoints (viewpoints.hpp) composes them.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -67,6 +68,8 @@ class SafetyModel {
   enum class Verdict { kSafe, kInternal, kTooClose, kBelowGround, kAirspace };
   Verdict check(const Vec3& p) const;
   bool safe(const Vec3& p) const { return check(p) == Verdict::kSafe; }
+  // The nearest a viewpoint may come to the cloud: the clearance, or the inflation when that is more.
+  double clearance_m() const { return std::max(clearance_m_, inflation_m_); }
 
  private:
   const VoxelMap& map_;
