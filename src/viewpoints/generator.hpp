@@ -7,7 +7,6 @@
 #include <string>
 
 #include "fcplan/viewpoints/lazy_cover.hpp"
-#include "fcplan/viewpoints/uncovered.hpp"
 #include "fcplan/viewpoints/steps.hpp"
 #include "fcplan/viewpoints/uncovered.hpp"
 

@@ -234,7 +234,7 @@ struct ViewpointConfig {
     bool both_sides = true;            // greedy: normal poses on both sides of the surface, not only
                                        // on the side the skeleton's sampling ray leaves by
     bool closer_looks = true;          // repair: where no usual pose sees a unit, poses nearer than
-                                       // the repair's 0.45 D down to the clearance, and 45 and 60
+                                       // the repair's 0.45 D down to the clearance, and up to 60
                                        // degrees off its normal (viewpoints/uncovered.hpp)
   } advanced;
 

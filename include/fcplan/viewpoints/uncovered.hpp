@@ -21,10 +21,9 @@ struct UnitAttempt {
 // unit's outer side only (its normal turned to the sampling ray; both sides without one), straight
 // and in rings 30, 45 and 60 degrees off that normal, from D down to the clearance: each tilt as
 // near as the clearance allows from a flat surface (the pose's distance from the tangent plane is
-// the range times the cosine of the tilt). A pose they find sees only the units that face it
-// (faces_eye). When none does, why: no safe pose at all
-// (kInternal), only poses whose pitch had to be clamped (kGimbal), or occluded from every safe
-// pose tried (kOccluded).
+// the range times the cosine of the tilt). A pose they find is to be credited only with the units
+// that face it (faces_eye). When none does, why: no safe pose at all (kInternal), only poses whose
+// pitch had to be clamped (kGimbal), or occluded from every safe pose tried (kOccluded).
 UnitAttempt sample_for_unit(const SurfaceUnits& units, const std::vector<Vec3>& points, std::uint32_t u,
                             const Vec3& ray_direction, const VisibilityModel& visibility, const SafetyModel& safety,
                             double distance_m, bool closer_looks);
