@@ -91,7 +91,8 @@ Outcome plan_channel(const Channel& w, const DecompositionResult& d, bool closer
   const PlannerConfig config = channel_config(closer_looks);
   SurfaceCloud cloud;
   cloud.points = w.points;
-  Outcome o{generate_viewpoints(cloud, d, config)};
+  Outcome o;
+  o.result = generate_viewpoints(cloud, d, config);
   std::vector<Pose> poses;
   for (const Viewpoint& v : o.result.viewpoints) poses.push_back(v.pose);
   test::viewpoint_coverage(w.points, poses, config, &o.seen);
