@@ -25,13 +25,14 @@ void check_on_trajectory(const PhotoRow& row, std::size_t k, const Trajectory& t
   throw InputError(m.str());
 }
 
-// The waypoints the camera is aimed at (the gimbal's pitch, and ArduPilot's heading, turn evenly
-// from one to the next): every photo waypoint, and between two of them the fewest waypoints such
-// that the even turns stay within `tolerance_deg` of the planned pitch and heading of every photo
-// of a camera run (Douglas-Peucker over time, split at the waypoint nearest the worst photo). A
-// run's photo between two waypoints that are both aim points already keeps what is left
-// (mission::photos_off_the_even_turn gives such photos a waypoint of their own).
-void mark_aim_points(Mission& m, double tolerance_deg) {
+// The waypoints the camera is aimed at (the gimbal's pitch, and with `heading` ArduPilot's heading,
+// turn evenly from one to the next), marked by `flag`: every photo waypoint, and between two of
+// them the fewest waypoints such that the even turns stay within `tolerance_deg` of the planned
+// pitch (and heading) of every photo of a camera run (Douglas-Peucker over time, split at the
+// waypoint nearest the worst photo). A run's photo between two waypoints that are both aim points
+// already keeps what is left (mission::photos_off_the_even_turn gives such photos a waypoint of
+// their own).
+void mark_aim_points(Mission& m, double tolerance_deg, bool heading, bool MissionWaypoint::*flag) {
   auto& w = m.waypoints;
   const std::size_t n = w.size();
   struct Instant {
@@ -52,7 +53,7 @@ void mark_aim_points(Mission& m, double tolerance_deg) {
       const double u = (t - w[a].t_s) / span;
       const double pitch = w[a].gimbal_command_deg + u * (w[b].gimbal_command_deg - w[a].gimbal_command_deg);
       const double yaw = w[a].yaw_rad + u * (w[b].yaw_rad - w[a].yaw_rad);  // the planned turn (continuous yaw)
-      const double off = std::max(std::abs(pitch_deg - pitch), std::abs(rad2deg(angle_diff(yaw_rad, yaw))));
+      const double off = std::max(std::abs(pitch_deg - pitch), heading ? std::abs(rad2deg(angle_diff(yaw_rad, yaw))) : 0.0);
       if (off > worst) worst = off, worst_t = t;
     };
     const auto from = std::upper_bound(instants.begin(), instants.end(), w[a].t_s,
@@ -62,14 +63,14 @@ void mark_aim_points(Mission& m, double tolerance_deg) {
     std::size_t at = a + 1;
     for (std::size_t k = a + 1; k < b; ++k)
       if (std::abs(w[k].t_s - worst_t) < std::abs(w[at].t_s - worst_t)) at = k;
-    w[at].aim = true;
+    w[at].*flag = true;
     self(self, a, at);
     self(self, at, b);
   };
   std::size_t last = 0;
   for (std::size_t k = 0; k < n; ++k) {
     if (w[k].photo < 0 && k + 1 < n) continue;
-    w[k].aim = w[k].photo >= 0;
+    w[k].*flag = w[k].photo >= 0;
     split(split, last, k);
     last = k;
   }
@@ -157,7 +158,7 @@ Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& 
       const int a = anchor_of[static_cast<std::size_t>(mw.photo)];
       if (f.aim_only) {
         mw.photo = -1;
-        mw.aim = true;
+        mw.aim = mw.pitch_aim = true;
       } else {
         mw.run_count = triggers->runs.at(static_cast<std::size_t>(a)).count;
         mw.run_interval_s = triggers->runs.at(static_cast<std::size_t>(a)).interval_s;
@@ -175,7 +176,8 @@ Mission build_follow_mission(const PlanFolder& plan, const mission::FollowPath& 
     m.waypoints.push_back(hover);
   }
   m.speed_mps = w[first == 0 ? 0 : first - 1].speed_mps;  // the leg from the takeoff's top
-  mark_aim_points(m, kAimToleranceDeg);
+  mark_aim_points(m, kAimToleranceDeg, true, &MissionWaypoint::aim);
+  mark_aim_points(m, kAimToleranceDeg, false, &MissionWaypoint::pitch_aim);
   if (photos_from == "viewpoints")
     for (std::size_t v = 0; v < photographed.size(); ++v)
       if (!photographed[v]) m.viewpoints_not_on_path.push_back(static_cast<int>(v));

@@ -134,7 +134,7 @@ class FollowItems {
                                                        turn_(m.waypoints.size(), false) {
     double in_force = kNaN;
     for (std::size_t j = 0; j < m.waypoints.size(); ++j) {
-      if (!m.waypoints[j].aim) continue;
+      if (!aim_point(static_cast<int>(j))) continue;
       const double want = m.waypoints[j].gimbal_command_deg;
       turn_[j] = std::isnan(in_force) || std::abs(want - in_force) >= kGimbalStepDeg;
       if (turn_[j]) in_force = want;
@@ -165,11 +165,14 @@ class FollowItems {
  private:
   static constexpr double kGimbalStepDeg = 1.0;
   const MissionWaypoint& at(int k) const { return m_.waypoints[static_cast<std::size_t>(k)]; }
-  bool aimed(int k) const { return k >= 0 && at(k).aim; }
+  // PX4 takes its heading from each waypoint, so only the gimbal's pitch needs aim points there;
+  // ArduPilot's heading turns evenly between them too.
+  bool aim_point(int k) const { return o_.autopilot == Autopilot::px4 ? at(k).pitch_aim : at(k).aim; }
+  bool aimed(int k) const { return k >= 0 && aim_point(k); }
   // From waypoint k (or the takeoff's top, k = -1) towards the next aim point: its index, or -1.
   int next_aim(int k) const {
     for (int j = k + 1; j < static_cast<int>(m_.waypoints.size()); ++j)
-      if (at(j).aim) return j;
+      if (aim_point(j)) return j;
     return -1;
   }
   // The pitch the gimbal has at photo waypoint j, and whether it is turned for it.

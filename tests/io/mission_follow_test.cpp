@@ -151,6 +151,31 @@ TEST(MissionFollow, Px4PlanParsesBackWithinOneCentimetre) {
   EXPECT_LT((m.waypoints.back().local_m - Vec3(12, 0, 2.5)).norm(), 0.01);
 }
 
+// PX4 takes each waypoint's heading from the waypoint itself, so an aim point that only the heading
+// needs (MissionWaypoint::aim without pitch_aim) costs it no gimbal command; ArduPilot, whose
+// heading turns evenly between aim points, turns towards it.
+TEST(MissionFollow, Px4SpendsNoGimbalCommandOnAnAimPointOnlyTheHeadingNeeds) {
+  Follow f = follow("follow-pitch-aim");
+  const auto count = [](const io::Mission& m, io::Autopilot a, int command) {
+    io::QgcOptions o;
+    o.autopilot = a;
+    int n = 0;
+    for (const auto& plan : io::qgc_plans(m, o))
+      for (const auto& item : plan["mission"]["items"]) n += item["command"] == command;
+    return n;
+  };
+  std::size_t k = 0;
+  while (k < f.mission.waypoints.size() && (f.mission.waypoints[k].photo >= 0 || f.mission.waypoints[k].aim)) ++k;
+  ASSERT_LT(k + 1, f.mission.waypoints.size()) << "the ring's mission has a waypoint between photos";
+  const int px4_gimbal = count(f.mission, io::Autopilot::px4, io::mav::DO_GIMBAL_MANAGER_PITCHYAW);
+  const int px4_items = static_cast<int>(io::qgc_plans(f.mission, {}).front()["mission"]["items"].size());
+  const int yaws = count(f.mission, io::Autopilot::ardupilot, io::mav::CONDITION_YAW);
+  f.mission.waypoints[k].aim = true;
+  EXPECT_EQ(count(f.mission, io::Autopilot::px4, io::mav::DO_GIMBAL_MANAGER_PITCHYAW), px4_gimbal);
+  EXPECT_EQ(static_cast<int>(io::qgc_plans(f.mission, {}).front()["mission"]["items"].size()), px4_items);
+  EXPECT_EQ(count(f.mission, io::Autopilot::ardupilot, io::mav::CONDITION_YAW), yaws + 1);
+}
+
 TEST(MissionFollow, LegsReadBackStayClearOfTheCloud) {
   const Follow f = follow("follow-clear");
   const auto back = qgc_waypoints(io::qgc_plans(f.mission, {}), f.mission);

@@ -101,6 +101,8 @@ struct MissionWaypoint {
                                    // from one aim point to the next: every photo waypoint, and
                                    // between them the fewest waypoints that keep the even turns
                                    // within kAimToleranceDeg of the run photos' pitch and heading
+  bool pitch_aim = false;          // the same for the gimbal alone (PX4, whose heading is each
+                                   // waypoint's own): the run photos' pitch within kAimToleranceDeg
   int run_count = 0;               // follow mode: photos the camera takes after it by itself (the
   double run_interval_s = 0.0;     // photos photo + 1 .., one every run_interval_s; mission::PhotoRun)
   int viewpoint = -1;              // row of viewpoints.csv of that photo, -1 when none
