@@ -346,7 +346,8 @@ double export_flight(const ExportFlags& f, const io::PlanFolder& plan, const std
   const auto formats = formats_of(f.formats);
   const io::Georeference georef = georeference(f, plan);
   const io::MissionOptions options = mission_options(f, plan);
-  const io::Mission mission = build(f, plan, georef, options);
+  io::Mission mission = build(f, plan, georef, options);
+  io::drop_idle_speed_changes(mission, vehicle_limits(plan, options));
   check_gimbal(f, mission);
   spdlog::info("{} waypoints, {} photos; home is {} ({:.2f} m below the start); {}", mission.waypoints.size(),
                mission.photos.size(), mission.home_from, mission.start_m.z() - mission.home_m.z(), mission.georeference);

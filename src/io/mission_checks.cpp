@@ -195,6 +195,33 @@ mission::FlightEstimate estimate_mission(const Mission& m, const std::string& fo
                                   limits);
 }
 
+int drop_idle_speed_changes(Mission& m, const mission::VehicleLimits& limits) {
+  if (m.mode != FlightMode::trajectory) return 0;
+  // A higher cruise speed never makes a leg slower, so an unchanged total means every leg is.
+  constexpr double kSameS = 1e-3;
+  const auto flights = [&] {
+    return std::pair{estimate_mission(m, "qgc", Autopilot::px4, limits, 0.0).total_s(),
+                     estimate_mission(m, "qgc", Autopilot::ardupilot, limits, 0.0).total_s()};
+  };
+  const auto before = flights();
+  int dropped = 0;
+  auto& w = m.waypoints;
+  for (std::size_t k = 0; k + 1 < w.size(); ++k) {
+    const double in_force = k == 0 ? m.speed_mps : w[k - 1].speed_mps, wanted = w[k].speed_mps;
+    if (!(in_force > wanted)) continue;  // only a slower speed can be out of reach
+    std::size_t end = k;  // the legs that keep the new speed
+    while (end + 2 < w.size() && w[end + 1].speed_mps == wanted) ++end;
+    for (std::size_t q = k; q <= end; ++q) w[q].speed_mps = in_force;
+    const auto after = flights();
+    if (std::abs(after.first - before.first) <= kSameS && std::abs(after.second - before.second) <= kSameS) {
+      ++dropped;
+      continue;
+    }
+    for (std::size_t q = k; q <= end; ++q) w[q].speed_mps = wanted;
+  }
+  return dropped;
+}
+
 MissionCheck check_mission(const Mission& m, const MissionLimits& lim, const std::string& format, int items,
                            int max_items, const std::vector<int>& part_items) {
   MissionCheck c;

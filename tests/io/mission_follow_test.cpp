@@ -161,7 +161,7 @@ TEST(MissionFollow, Px4SpendsNoGimbalCommandOnAnAimPointOnlyTheHeadingNeeds) {
     o.autopilot = a;
     int n = 0;
     for (const auto& plan : io::qgc_plans(m, o))
-      for (const auto& item : plan["mission"]["items"]) n += item["command"] == command;
+      for (const auto& item : plan["mission"]["items"]) n += item["command"].get<int>() == command;
     return n;
   };
   std::size_t k = 0;
@@ -332,6 +332,49 @@ TEST(MissionFollow, WpmlFliesThroughWithSpeedsAndTheGimbalTurningAlongTheLegs) {
   }
   EXPECT_EQ(photos, 8);
   EXPECT_GT(turns, 8);
+}
+
+// A slower speed on a leg too short for the vehicle to reach the speed in force changes nothing
+// and is dropped; one that slows a long leg stays. A hairpin of 0.6 m between two right-angle turns
+// (radius 0.29 m: 0.54 m/s through each at 1 m/s^2) peaks below 1 m/s whatever it is told; the
+// 20 m leg after it at 1 m/s is slower than 2 m/s.
+TEST(MissionFollow, SpeedChangesTheVehicleCannotFeelAreDropped) {
+  io::Mission m;
+  m.mode = io::FlightMode::trajectory;
+  m.takeoff_top_m = Vec3(0, 0, 2.5);
+  m.speed_mps = 2.0;
+  const auto add = [&](const Vec3& p, double speed, double radius) {
+    io::MissionWaypoint w;
+    w.local_m = p;
+    w.speed_mps = speed;
+    w.corner_radius_m = w.ball_radius_m = radius;
+    m.waypoints.push_back(w);
+  };
+  add(Vec3(20, 0, 2.5), 1.5, 0.29);    // the hairpin's leg: told 1.5 m/s
+  add(Vec3(20, 0.6, 2.5), 2.0, 0.29);
+  add(Vec3(0, 0.6, 2.5), 1.0, 1.0);    // a long leg at 1 m/s
+  add(Vec3(0, 20.6, 2.5), 0.0, 0.0);
+  const mission::VehicleLimits limits;
+  const auto px4 = [&] { return io::estimate_mission(m, "qgc", io::Autopilot::px4, limits, 0.0).total_s(); };
+  const auto ardupilot = [&] { return io::estimate_mission(m, "qgc", io::Autopilot::ardupilot, limits, 0.0).total_s(); };
+  const auto speed_items = [&] {
+    const auto plans = io::qgc_plans(m, {});
+    int n = 0;
+    for (const auto& item : plans.front()["mission"]["items"]) n += item["command"].get<int>() == io::mav::DO_CHANGE_SPEED;
+    return n;
+  };
+  const double px4_before = px4(), ardupilot_before = ardupilot();
+  const int items_before = speed_items();
+  EXPECT_EQ(io::drop_idle_speed_changes(m, limits), 1);
+  EXPECT_EQ(m.waypoints[0].speed_mps, 2.0);
+  EXPECT_EQ(m.waypoints[2].speed_mps, 1.0);
+  EXPECT_EQ(speed_items(), items_before - 2);  // neither the change to 1.5 nor the one back to 2
+  EXPECT_NEAR(px4(), px4_before, 1e-3);
+  EXPECT_NEAR(ardupilot(), ardupilot_before, 1e-3);
+  // Told to slow the long leg instead, the vehicle would: that change stays.
+  m.waypoints[1].speed_mps = 1.0;
+  EXPECT_EQ(io::drop_idle_speed_changes(m, limits), 0);
+  EXPECT_EQ(m.waypoints[1].speed_mps, 1.0);
 }
 
 TEST(MissionFollow, EstimateFollowsTheTrajectoryAndBeatsStopAndGo) {

@@ -61,6 +61,12 @@ MissionCheck check_mission(const Mission& mission, const MissionLimits& limits, 
 mission::FlightEstimate estimate_mission(const Mission& mission, const std::string& format, Autopilot autopilot,
                                          const mission::VehicleLimits& limits, double acceptance_radius_m);
 
+// Follow mode: each speed change is a mission item, and a slower speed on legs too short (between
+// their corners) for the vehicle to reach the speed in force changes nothing: such changes are
+// dropped (the legs keep the speed in force), as long as the estimates of the mission as PX4 (and
+// DJI) and as ArduPilot fly it stay the same (to 1 ms). Returns how many were dropped.
+int drop_idle_speed_changes(Mission& mission, const mission::VehicleLimits& limits);
+
 // The acceptance radius ArduPilot flies a follow-mode mission with (WPNAV_RADIUS, one value;
 // Copter ignores the per-waypoint radius), and the waypoints that must stop instead of cutting
 // their corner by it (mission::choose_shared_radius over the waypoints' clear balls); they hold
