@@ -268,12 +268,23 @@ TEST(MissionPresets, TallTowerWithTheDefaultsFitsPx4) {
   ASSERT_EQ(cli("plan " + cloud.string() + " --out " + plan.string() + " --no-view"), 0);
   ASSERT_EQ(cli("export " + plan.string() + " --origin 47.3977,8.5456,488 --no-setpoints --format qgc"), 0);
   const json all = read_json(plan / "mission_check.json")["exports"][0];
-  const std::size_t rows = io::read_photos_csv((plan / "photos.csv").string()).size();
-  EXPECT_EQ(all["photos"].get<std::size_t>(), rows);
+  EXPECT_EQ(all["photos"].get<std::size_t>(), io::read_photos_csv((plan / "photos.csv").string()).size());
   EXPECT_GT(all["items"].get<int>(), 500);
   ASSERT_GE(all["parts"].get<int>(), 2);
-  for (int k = 1; k <= all["parts"].get<int>(); ++k)
-    EXPECT_TRUE(fs::exists(plan / ("mission-part" + std::to_string(k) + ".plan"))) << k;
+  for (int k = 1; k <= all["parts"].get<int>(); ++k) {
+    const fs::path part = plan / ("mission-part" + std::to_string(k) + ".plan");
+    ASSERT_TRUE(fs::exists(part)) << k;
+    EXPECT_LE(read_json(part)["mission"]["items"].size(), 500u) << k;
+  }
+  for (const auto& w : all["warnings"]) EXPECT_NE(w["code"], "gimbal_range") << w["message"];
+  // The parts read back take photos.csv's photos one for one, and the flight is the trajectory's pace.
+  const auto rows = io::read_photos_csv((plan / "photos.csv").string());
+  EXPECT_EQ(expect_photos_match(read_qgc(plan, false, io::Georeference::local_tangent(kOrigin, 90.0)), rows, "tower px4"),
+            rows.size());
+  const double trajectory_s = read_json(plan / "mission_check.json")["trajectory_execution_time_s"].get<double>();
+  EXPECT_LE(all["estimated_flight_without_takeoff_landing_s"].get<double>(), 1.10 * trajectory_s);
+  std::printf("MissionPresets: tower 108 m, derived defaults, photos.csv: %d PX4 items in %d parts\n",
+              all["items"].get<int>(), all["parts"].get<int>());
   ASSERT_EQ(cli("export " + plan.string() + " --origin 47.3977,8.5456,488 --no-setpoints --format qgc --photos viewpoints"), 0);
   const json check = read_json(plan / "mission_check.json");
   EXPECT_EQ(check["home"]["from"], "the ground below the start");  // the derived start floats above it
