@@ -149,8 +149,11 @@ TEST(ViewSorties, ReadsEverySortieOfAPlanFolder) {
   only2.sorties.erase(only2.sorties.begin());
   only2.first_seen_s.clear();
   io::add_visibility(only2, PlannerConfig{});
-  for (double t : only2.first_seen_s)
-    if (std::isfinite(t)) EXPECT_GE(t, 100.0 - 1e-6);
+  for (double t : only2.first_seen_s) {
+    if (std::isfinite(t)) {
+      EXPECT_GE(t, 100.0 - 1e-6);
+    }
+  }
 
   const json j = data_of(io::view_html(d));
   ASSERT_EQ(j["sorties"].size(), 2u);
