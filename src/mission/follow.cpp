@@ -92,7 +92,6 @@ void check_inputs(const Trajectory& trajectory, const std::vector<Photo>& photos
   }
 }
 
-// The greedy reduction: indices of the samples kept as waypoints.
 // The legs found between two samples that must be kept, by the two instants: the ends of the legs
 // (as sample counts after the first) and how many were forced. The samples between two instants
 // are the same in every reduction of one trajectory, and so are the legs: the passes of
@@ -100,6 +99,7 @@ void check_inputs(const Trajectory& trajectory, const std::vector<Photo>& photos
 // they change.
 using LegMemo = std::map<std::pair<double, double>, std::pair<std::vector<std::size_t>, int>>;
 
+// The greedy reduction: indices of the samples kept as waypoints.
 class Reduction {
  public:
   Reduction(const Samples& s, const LegClearance& clearance, double tolerance_m, LegMemo* memo)
